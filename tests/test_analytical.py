@@ -3,9 +3,9 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from pigfem.analytical import moments, solve_beta, wall_force
-from pigfem.disk import SealingDisk, get_disk
-from pigfem.errors import GeometryError, InputError
+from pigfem.analytical.wall import moments, solve_beta, wall_force
+from pigfem.core.disk import SealingDisk, get_disk
+from pigfem.core.errors import GeometryError, InputError
 
 E, NU = 12.25e6, 0.45
 
@@ -88,7 +88,7 @@ disks = st.builds(
 def test_beta_root_is_a_root(d, r_f):
     r = d.rp + (0.02 + 0.979 * r_f) * (d.rs - d.rp)
     b = solve_beta(np.array([r]), d)
-    from pigfem.analytical import beta_residual
+    from pigfem.analytical.wall import beta_residual
 
     assert 0 < b[0] < np.pi
     assert abs(beta_residual(b, r, d)[0][0]) < 1e-13 * d.rs

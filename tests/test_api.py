@@ -21,7 +21,7 @@ def _modules():
 def test_all_resolves(name):
     if name.endswith("__main__"):
         pytest.skip("a __main__ module runs the CLI when imported")
-    if name == "pigfem.render":
+    if name == "pigfem.report.render":
         pytest.importorskip("pyvista")
     mod = importlib.import_module(name)
     exported = getattr(mod, "__all__", None)
@@ -33,7 +33,8 @@ def test_all_resolves(name):
 def test_light_import():
     """``import pigfem`` and the analytical model load neither gmsh, skfem nor pyvista."""
     code = (
-        "import sys, pigfem, pigfem.analytical, pigfem.materials, pigfem.disk, pigfem.verify;"
+        "import sys, pigfem, pigfem.analytical.wall, pigfem.core.materials, pigfem.core.disk;"
+        "import pigfem.verify, pigfem.lubrication, pigfem.flow;"
         "bad = [m for m in ('gmsh', 'skfem', 'pyvista', 'vtk', 'matplotlib') if m in sys.modules];"
         "print(','.join(bad))"
     )

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pigfem import axisym
+from pigfem.core import axisym
 
 
 def test_indices_fixed():

@@ -17,7 +17,7 @@ from pigfem.bem.kelvin import (
     stresslet,
 )
 from pigfem.bem.quadrature import integrate_pairs, pair_rule
-from pigfem.errors import GeometryError, InputError
+from pigfem.core.errors import GeometryError, InputError
 
 #: central differences of smooth kernels with step 1e-6 at unit distance: ~1e-9 truncation
 FD_TOL = 1e-6

@@ -15,7 +15,7 @@ from pigfem.bem.beam import (
     tip_deflection,
 )
 from pigfem.cli import main
-from pigfem.errors import InputError
+from pigfem.core.errors import InputError
 
 
 @pytest.mark.parametrize("nu", [0.3, 0.45])
@@ -80,7 +80,7 @@ def test_cli_bem_beam_json(capsys):
 
 
 def test_bench_reports_timings():
-    from pigfem.bem.bench import bench
+    from pigfem.bench.bem import bench
 
     out = bench(nodes=(40, 80, 160))
     assert len(out["assembly_s"]) == 3 and all(t > 0 for t in out["total_s"])

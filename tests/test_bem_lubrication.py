@@ -17,8 +17,8 @@ from pigfem.bem.lubrication import (
     solve_lubrication_fixed_point,
 )
 from pigfem.cli import main
-from pigfem.errors import GeometryError, InputError
-from pigfem.reynolds import reynolds_pressure
+from pigfem.core.errors import GeometryError, InputError
+from pigfem.lubrication.reynolds import reynolds_pressure
 
 
 def test_mesh_node_counts_match_the_thesis_ladder():

@@ -7,6 +7,8 @@ import pytest
 
 pytest.importorskip("skfem")
 
+from pigfem_verification.bem_vs_fem import BEM_ENVELOPE, FEM_TIP_ENVELOPE
+
 from pigfem.bem.beam import (
     TABLE_6_1,
     CantileverProblem,
@@ -14,15 +16,8 @@ from pigfem.bem.beam import (
     solve_cantilever,
     tip_deflection,
 )
-from pigfem.errors import InputError
-from verification.bem_vs_fem import (
-    BEM_ENVELOPE,
-    FEM_TIP_ENVELOPE,
-    exact_field,
-    exact_traction,
-    fem_cantilever,
-    fem_material,
-)
+from pigfem.core.errors import InputError
+from pigfem.fem.cantilever import exact_field, exact_traction, fem_cantilever, fem_material
 
 
 def test_adapters_use_the_fem_point_layout_and_carry_the_end_load():
@@ -65,8 +60,8 @@ def test_incompressible_limit_matches_nearly_incompressible_linear_elastic():
 
 
 def test_nu_half_needs_the_mixed_form():
+    from pigfem.core.materials import LinearElastic
     from pigfem.fem.constitutive import LinearModel
-    from pigfem.materials import LinearElastic
 
     with pytest.raises(InputError, match="mixed"):
         fem_material(TABLE_6_1, "displacement")

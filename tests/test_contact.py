@@ -8,11 +8,11 @@ import pytest
 pytest.importorskip("skfem")
 pytest.importorskip("gmsh")
 
-from pigfem.errors import ConvergenceError, InputError
+from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.core.materials import LinearElastic
 from pigfem.fem.contact import RigidContact, RigidCylinder, RigidFlat, solve_contact
 from pigfem.fem.solid import Fix, SolidProblem
-from pigfem.materials import LinearElastic
-from pigfem.mesh import rectangle_mesh
+from pigfem.mesh.geometry import rectangle_mesh
 
 E, NU = 10.0e6, 0.3
 #: uniform states are reproduced exactly by P2; the rest is the Uzawa multiplier

@@ -1,4 +1,4 @@
-"""Tests of the Hertz cylinder FEM (pigfem.fem.hertz_fem) and ``pigfem hertz``."""
+"""Tests of the Hertz cylinder FEM (pigfem.fem.hertz) and ``pigfem hertz``."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ pytest.importorskip("skfem")
 pytest.importorskip("gmsh")
 
 from pigfem.cli import main
-from pigfem.errors import InputError
-from pigfem.fem.hertz_fem import HertzFEM, hertz_material
+from pigfem.core.errors import InputError
+from pigfem.fem.hertz import HertzFEM, hertz_material
 
 #: a coarse mesh (about 6 elements across the half-width) at a / R = 0.075
 COARSE_TOL = 0.05

@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from pigfem import disk as dk
-from pigfem.errors import GeometryError, InputError
+from pigfem.core import disk as dk
+from pigfem.core.errors import GeometryError, InputError
 
 
 def test_thesis_disks_match_spacer_diameters():

@@ -1,4 +1,4 @@
-"""Unit tests of the Winkler-EHL model (pigfem.ehl) and the thesis fixed-point scheme."""
+"""Unit tests of the Winkler-EHL model (pigfem.lubrication) and the thesis scheme."""
 
 import dataclasses
 from types import SimpleNamespace
@@ -6,16 +6,19 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from pigfem import ehl
-from pigfem.ehl import (
+from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.lubrication import (
+    WINKLER_CONSTANT,
     EHLParams,
     contact_geometry,
     dry_film_height,
+    ehl,
+    geometry_of,
     graded_mesh,
+    plot_stribeck,
     solve_ehl,
     stribeck,
 )
-from pigfem.errors import ConvergenceError, InputError
 
 P = EHLParams()
 
@@ -38,7 +41,7 @@ def test_geometry_root_is_positive_and_carries_the_wall_force():
 def test_geometry_without_chamfer_is_c1_and_accepts_wall_force_objects():
     wf = SimpleNamespace(fwall=300.0, beta=0.9)
     g = contact_geometry(wf, chamfer=0.0, E=P.E, nu=P.nu)
-    c1 = 300.0 * (1 - P.nu**2) / (ehl.WINKLER_CONSTANT * P.E)
+    c1 = 300.0 * (1 - P.nu**2) / (WINKLER_CONSTANT * P.E)
     assert g.delta_o == pytest.approx(c1, rel=1e-14)
     p = EHLParams.from_wall_force(
         SimpleNamespace(fwall=300.0, beta=0.9, E=1e7, nu=0.4), chamfer=0.002
@@ -47,8 +50,8 @@ def test_geometry_without_chamfer_is_c1_and_accepts_wall_force_objects():
 
 
 def test_from_real_wall_force():
-    analytical = pytest.importorskip("pigfem.analytical")
-    disk = pytest.importorskip("pigfem.disk").get_disk("bh-53", chamfer=0.001)
+    analytical = pytest.importorskip("pigfem.analytical.wall")
+    disk = pytest.importorskip("pigfem.core.disk").get_disk("bh-53", chamfer=0.001)
     wf = analytical.wall_force(disk, 1.0, E=12.25e6, nu=0.45, mu=0.9)
     p = EHLParams.from_wall_force(wf, chamfer=0.001)
     assert p.fwall == pytest.approx(410.0, abs=0.5)
@@ -88,7 +91,7 @@ def test_bad_speed_mesh_and_scheme():
 
 
 def test_graded_mesh_has_nodes_on_the_kinks():
-    g = ehl._geometry(P)
+    g = geometry_of(P)
     x = graded_mesh(g, 200)
     assert x.size == 200 and np.all(np.diff(x) > 0)
     for f in (g.a_minus, 0.0, P.chamfer, g.a_plus):
@@ -99,7 +102,7 @@ def test_graded_mesh_has_nodes_on_the_kinks():
 
 
 def test_dry_film_solves_the_local_balance():
-    g = ehl._geometry(P)
+    g = geometry_of(P)
     x = graded_mesh(g, 100)
     h = dry_film_height(P, x)
     pt = g.stiffness * (g.delta_o - g.ho(x) + h)
@@ -109,7 +112,7 @@ def test_dry_film_solves_the_local_balance():
 
 @pytest.mark.parametrize("scheme", ["fitted", "fv", "thesis"])
 def test_jacobian_matches_finite_differences(scheme):
-    g = ehl._geometry(P)
+    g = geometry_of(P)
     x = graded_mesh(g, 24)
     prob = ehl._Problem(P, 2.0, x, scheme)
     rng = np.random.default_rng(0)
@@ -200,12 +203,12 @@ def test_stribeck_falls_and_plots(tmp_path):
     assert np.all(np.diff(curve.mu) < 0)
     assert np.allclose(curve.lubrication, P.eta * curve.speed / P.fwall)
     assert np.allclose(curve.mu, curve.mu_asperity + curve.mu_fluid)
-    path = ehl.plot_stribeck(curve, tmp_path / "s.png")
+    path = plot_stribeck(curve, tmp_path / "s.png")
     assert path.stat().st_size > 1000
 
 
 def test_thesis_scheme_agrees_and_fixed_point_reaches_it():
-    from pigfem.ehl_fixedpoint import fixed_point_solve
+    from pigfem.lubrication.fixed_point import fixed_point_solve
 
     fv = solve_ehl(P, 0.31, n_nodes=120)
     th = solve_ehl(P, 0.31, n_nodes=120, scheme="thesis")
@@ -217,7 +220,7 @@ def test_thesis_scheme_agrees_and_fixed_point_reaches_it():
 
 
 def test_fixed_point_time_budget_is_reported():
-    from pigfem.ehl_fixedpoint import fixed_point_solve
+    from pigfem.lubrication.fixed_point import fixed_point_solve
 
     fp = fixed_point_solve(P, 10.0, n_nodes=100, time_budget=0.05)
     assert not fp.converged

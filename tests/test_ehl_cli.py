@@ -28,7 +28,7 @@ def test_ehl_json_keys(capsys):
 
 
 def test_ehl_from_wall_force(capsys):
-    pytest.importorskip("pigfem.analytical")
+    pytest.importorskip("pigfem.analytical.wall")
     out = _json(
         capsys,
         [

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from pigfem import materials as mat
-from pigfem.errors import ConvergenceError, InputError
+from pigfem.core import materials as mat
+from pigfem.core.errors import ConvergenceError, InputError
 from pigfem.fem.constitutive import (
     HenckyModel,
     LinearModel,

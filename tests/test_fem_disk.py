@@ -6,10 +6,10 @@ import pytest
 pytest.importorskip("skfem")
 pytest.importorskip("gmsh")
 
-from pigfem.disk import get_disk
-from pigfem.errors import ConvergenceError, InputError
-from pigfem.fem.disk import DiskModel, TipLoad, default_mooney_rivlin
-from pigfem.materials import LinearElastic, StVenantKirchhoff
+from pigfem.core.disk import get_disk
+from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.core.materials import LinearElastic, StVenantKirchhoff
+from pigfem.fem.disk.tip import DiskModel, TipLoad, default_mooney_rivlin
 
 E, NU, MU = 12.25e6, 0.45, 0.3
 

@@ -1,15 +1,15 @@
-"""The E-fit (pigfem.fem.efit) and the proportionality of Fcirc to E it relies on."""
+"""The E-fit (pigfem.studies.efit) and the proportionality of Fcirc to E it relies on."""
 
 import pytest
 
 pytest.importorskip("skfem")
 pytest.importorskip("gmsh")
 
-from pigfem.disk import get_disk
-from pigfem.errors import InputError
-from pigfem.fem.disk import DiskModel, TipLoad, default_mooney_rivlin
-from pigfem.fem.efit import EFit, fit_linear_E, linear_material
-from pigfem.materials import Hencky, StVenantKirchhoff
+from pigfem.core.disk import get_disk
+from pigfem.core.errors import InputError
+from pigfem.core.materials import Hencky, StVenantKirchhoff
+from pigfem.fem.disk.tip import DiskModel, TipLoad, default_mooney_rivlin
+from pigfem.studies.efit import EFit, fit_linear_E, linear_material
 
 NU = 0.45
 

@@ -6,10 +6,10 @@ import pytest
 pytest.importorskip("skfem")
 pytest.importorskip("gmsh")
 
-from pigfem.disk import get_disk
-from pigfem.errors import InputError
-from pigfem.fem.moment import MomentModel
-from pigfem.materials import LinearElastic, StVenantKirchhoff
+from pigfem.core.disk import get_disk
+from pigfem.core.errors import InputError
+from pigfem.core.materials import LinearElastic, StVenantKirchhoff
+from pigfem.fem.disk.moment import MomentModel
 
 E, NU = 12.25e6, 0.45
 
@@ -44,11 +44,11 @@ def test_bends_back_and_moment_grows(disk, model):
 
 
 def test_small_moment_near_kirchhoff_plate(disk):
-    from verification.pure_moment import plate_rotation
+    from pigfem.analytical.plate import plate_rotation
 
     lin = MomentModel(disk, LinearElastic(E, NU), size=disk.t / 2)
     sw = lin.solve([1e-3 * E * lin.unit_moment])
-    ref = plate_rotation(disk, sw.points[0].moment)
+    ref = plate_rotation(disk, sw.points[0].moment, E, NU)
     # transverse shear and clamp flexibility soften the thick disk by O(t/l)
     assert 0 < sw.points[0].beta / ref - 1 < disk.t / disk.free_length
 
@@ -62,18 +62,18 @@ def test_bad_inputs(disk, model):
 
 
 def test_plate_rotation_thin_limit(disk):
-    from verification.pure_moment import plate_rotation
+    from pigfem.analytical.plate import plate_rotation
 
     # a very narrow annulus (rp -> rs) behaves as a clamped beam strip: theta = M l / (D rs)
     narrow = get_disk("bh-53").with_(clamping=0.999)
     l = narrow.free_length
     D = E * narrow.t**3 / (12 * (1 - NU**2))
-    assert plate_rotation(narrow, 1.0) == pytest.approx(l / (D * narrow.rs), rel=2e-3)
+    assert plate_rotation(narrow, 1.0, E, NU) == pytest.approx(l / (D * narrow.rs), rel=2e-3)
 
 
 def test_analytical_arc_geometry(disk):
-    from pigfem.analytical import solve_beta
-    from verification.deformed_shape import analytical_arc
+    from pigfem.analytical.arc import analytical_arc
+    from pigfem.analytical.wall import solve_beta
 
     arc = analytical_arc(disk, 3.0, n=2001)
     beta = float(solve_beta(disk.pipe_radius(3.0), disk)[0])
@@ -88,7 +88,7 @@ def test_analytical_arc_geometry(disk):
 
 
 def test_hausdorff():
-    from verification.deformed_shape import hausdorff
+    from pigfem.studies.shape import hausdorff
 
     x = np.linspace(0, 1, 11)
     c1 = np.vstack([x, 0 * x])
@@ -99,11 +99,11 @@ def test_hausdorff():
 
 
 def test_analytical_beta_inverts_the_moment(disk):
-    from verification.pure_moment import analytical_beta, analytical_moment
+    from pigfem.analytical.plate import analytical_beta, analytical_moment
 
     beta = np.array([0.05, 0.4, 1.2, 2.0])
     np.testing.assert_allclose(
-        analytical_beta(disk, analytical_moment(disk, beta)), beta, atol=1e-6
+        analytical_beta(disk, analytical_moment(disk, beta, E, NU), E, NU), beta, atol=1e-6
     )
     with pytest.raises(InputError):
-        analytical_beta(disk, [-1.0])
+        analytical_beta(disk, [-1.0], E, NU)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import sparse
 
-from pigfem.errors import ConvergenceError, InputError
+from pigfem.core.errors import ConvergenceError, InputError
 from pigfem.fem.newton import (
     NewtonOptions,
     StepOptions,

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from pigfem import materials as mat
-from pigfem.errors import ConvergenceError, InputError
+from pigfem.core import materials as mat
+from pigfem.core.errors import ConvergenceError, InputError
 from pigfem.fem.newton import NewtonOptions
 from pigfem.fem.solid import (
     BodyForce,
@@ -223,7 +223,7 @@ def test_l2_error_vanishes_for_representable_field():
 
 
 def test_disk_like_problem_small():
-    from pigfem.fem.bench import disk_like_problem
+    from pigfem.bench.fem import disk_like_problem
 
     prob = disk_like_problem(8, 2)
     sol = prob.solve()
@@ -232,7 +232,7 @@ def test_disk_like_problem_small():
 
 @pytest.mark.slow
 def test_bench_reports_timings():
-    from pigfem.fem.bench import bench
+    from pigfem.bench.fem import bench
 
     out = bench()
     assert out["dofs"] > 9000 and 0 < out["assembly_fraction"] < 1

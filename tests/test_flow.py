@@ -1,12 +1,12 @@
-"""Unit tests of pigfem.flow: Churchill (Fanning/Darcy), Idelchik bypass losses, dP."""
+"""Tests of pigfem.flow.pressure_drop: Churchill (Fanning/Darcy), Idelchik bypass losses, dP."""
 
 import math
 
 import numpy as np
 import pytest
 
-from pigfem.errors import InputError
-from pigfem.flow import (
+from pigfem.core.errors import InputError
+from pigfem.flow.pressure_drop import (
     TABLE_8_1,
     WATER,
     BypassGeometry,
@@ -18,7 +18,7 @@ from pigfem.flow import (
     contraction_idelchik,
     deflector_disk_loss,
     expansion_borda_carnot,
-    reynolds,
+    reynolds_number,
 )
 
 fluids = pytest.importorskip("fluids")
@@ -87,7 +87,7 @@ def test_pressure_drop_re_and_velocity_agree():
     np.testing.assert_allclose(by_u.re, by_re.re, rtol=1e-14)
     np.testing.assert_allclose(by_u.dp, 0.5 * WATER.rho * by_re.cd * by_re.velocity**2, rtol=1e-14)
     assert np.all(by_re.cd > bypass_pressure_drop(g, WATER, re=[3e4, 2e5]).cd)
-    assert reynolds(1.0, 0.032, WATER) == pytest.approx(998 * 0.032 / 1e-3)
+    assert reynolds_number(1.0, 0.032, WATER) == pytest.approx(998 * 0.032 / 1e-3)
 
 
 @pytest.mark.parametrize(

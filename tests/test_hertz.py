@@ -1,4 +1,4 @@
-"""Tests of pigfem.hertz: Hertz line contact, Winkler K2, Johnson's cylinder approach."""
+"""Tests of pigfem.analytical.hertz: Hertz line contact, Winkler K2, Johnson's approach."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from pigfem import hertz as hz
-from pigfem.errors import InputError
+from pigfem.analytical import hertz as hz
+from pigfem.core.errors import InputError
 
 E, NU, R = 12.25e6, 0.45, 2.0  # the thesis's Hertz check (App. D.2)
 #: closed forms against adaptive quadrature: quadrature accuracy

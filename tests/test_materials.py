@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from pigfem import materials as mat
-from pigfem.errors import InputError
+from pigfem.core import materials as mat
+from pigfem.core.errors import InputError
 
 #: Treloar fit range fixed so the oracle comparison is meaningful (MR cannot follow the upturn)
 TRELOAR_MAX_STRETCH = 3.5

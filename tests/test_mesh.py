@@ -15,10 +15,10 @@ import pytest
 pytest.importorskip("gmsh")
 skfem = pytest.importorskip("skfem")
 
-from pigfem import mesh as pm  # noqa: E402
 from pigfem.cli import main  # noqa: E402
-from pigfem.disk import get_disk  # noqa: E402
-from pigfem.errors import GeometryError, InputError  # noqa: E402
+from pigfem.core.disk import get_disk  # noqa: E402
+from pigfem.core.errors import GeometryError, InputError  # noqa: E402
+from pigfem.mesh import geometry as pm  # noqa: E402
 
 #: straight-sided polygons are meshed exactly: areas and lengths agree to round-off
 EXACT = 1e-10
@@ -206,9 +206,9 @@ def test_cache_hit_and_bad_input_never_import_gmsh(tmp_path):
     pm.disk_mesh(get_disk("bh-53"), size=0.004, refine=1, cache_dir=cache)
     code = textwrap.dedent(f"""
         import sys
-        from pigfem.disk import get_disk
-        from pigfem.errors import GeometryError
-        from pigfem.mesh import disk_mesh, rectangle_mesh
+        from pigfem.core.disk import get_disk
+        from pigfem.core.errors import GeometryError
+        from pigfem.mesh.geometry import disk_mesh, rectangle_mesh
         r = disk_mesh(get_disk("bh-53"), size=0.004, refine=1, cache_dir={str(cache)!r})
         assert r.info.cache_hit, r.info
         for bad in (dict(size=0.0), dict(size=1.0), dict(size=1e-7)):

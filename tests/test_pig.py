@@ -1,28 +1,26 @@
-"""Unit tests of pigfem.pig: force balance, bypass pig speed, stuck pig, Cordell K, CLI."""
+"""Unit tests of pigfem.studies.pig: force balance, bypass pig speed, stuck pig, Cordell K, CLI."""
 
 import json
 import math
-import sys
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from pigfem.cli import main
-from pigfem.disk import get_disk, get_disk_spec
-from pigfem.errors import ConvergenceError, InputError
-from pigfem.flow import WATER, BypassGeometry, bypass_dp
-from pigfem.pig import (
+from pigfem.core.disk import get_disk, get_disk_spec
+from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.flow.balance import (
     PigDesign,
     cordell_K,
     driving_pressure,
-    ehl_friction,
     oversize_for_pipe_diameter,
-    pig_balance,
     resolve_oversize,
     stuck_bypass_diameter,
 )
-from pigfem.pig_speed import bypass_pig_velocity
+from pigfem.flow.pig_speed import bypass_pig_velocity
+from pigfem.flow.pressure_drop import WATER, BypassGeometry, bypass_dp
+from pigfem.studies.pig import ehl_friction, pig_balance
 
 SPEC = get_disk_spec("bh-53")
 #: exact relations: round-off
@@ -55,7 +53,7 @@ def test_driving_pressure_and_cordell():
 
 
 def test_balance_with_real_wall_force_in_motion_and_at_rest():
-    from pigfem.analytical import wall_force
+    from pigfem.analytical.wall import wall_force
 
     bal = pig_balance(design(), mu=0.3)
     D = bal.pipe_diameter
@@ -134,7 +132,7 @@ def test_disk_bypass_slows_more_than_plain():
 
 
 def test_ehl_fixed_point(monkeypatch):
-    monkeypatch.setattr("pigfem.pig._wall_force", fake_wall_force())
+    monkeypatch.setattr("pigfem.studies.pig._wall_force", fake_wall_force())
 
     def stribeck(fwall, beta, speed):
         return 0.05 + 0.1 / (1.0 + speed)
@@ -146,7 +144,7 @@ def test_ehl_fixed_point(monkeypatch):
 
 
 def test_ehl_stuck_and_non_convergence(monkeypatch):
-    monkeypatch.setattr("pigfem.pig._wall_force", fake_wall_force())
+    monkeypatch.setattr("pigfem.studies.pig._wall_force", fake_wall_force())
     D = design().pipe_diameter
     stuck = pig_balance(design(d=0.95 * D), ehl=lambda f, b, u: 0.3, mixture_velocity=3.0)
     assert stuck.stuck and stuck.pig_velocity == 0.0
@@ -155,41 +153,15 @@ def test_ehl_stuck_and_non_convergence(monkeypatch):
         pig_balance(design(d=0.1), ehl=lambda f, b, u: next(flip), mixture_velocity=3.0)
 
 
-def test_ehl_friction_unavailable(monkeypatch):
-    import pigfem
+def test_ehl_friction_is_the_ehl_model():
+    from pigfem.lubrication import EHLParams, solve_ehl
 
-    monkeypatch.setitem(sys.modules, "pigfem.ehl", None)
-    # ``from . import ehl`` reads the package attribute first when ehl was imported before
-    monkeypatch.delattr(pigfem, "ehl", raising=False)
-    with pytest.raises(InputError, match="EHL"):
-        ehl_friction(1e-3)
-
-
-def test_ehl_friction_adapter(monkeypatch):
-    from dataclasses import dataclass
-
-    @dataclass(frozen=True)
-    class Params:
-        fwall: float
-        beta: float
-        chamfer: float = 0.005
-        eta: float = 1e-3
-        E: float = 1e7
-
-    seen = []
-
-    def solve_ehl(params, speed):
-        seen.append((params, speed))
-        return SimpleNamespace(mu=0.12)
-
-    fake = SimpleNamespace(solve_ehl=solve_ehl, EHLParams=Params)
-    monkeypatch.setitem(sys.modules, "pigfem.ehl", fake)
-    import pigfem
-
-    monkeypatch.setattr(pigfem, "ehl", fake, raising=False)
-    mu = ehl_friction(2e-3, disk=get_disk("bh-53", chamfer=0.001), E=2e7, unknown=1.0)
-    assert mu(100.0, 0.5, 1.5) == 0.12
-    assert seen == [(Params(fwall=100.0, beta=0.5, chamfer=0.001, eta=2e-3, E=2e7), 1.5)]
+    disk = get_disk("bh-53", chamfer=0.001)
+    mu = ehl_friction(2e-3, disk=disk, E=2e7)
+    ref = solve_ehl(EHLParams(fwall=400.0, beta=0.6, chamfer=0.001, eta=2e-3, E=2e7), 1.5).mu
+    assert mu(400.0, 0.6, 1.5) == ref
+    with pytest.raises(InputError, match="no option 'unknown'"):
+        ehl_friction(2e-3, disk=disk, unknown=1.0)
 
 
 def test_oversize_and_pipe_diameter():

@@ -1,4 +1,4 @@
-"""Tests of the disk pressed into a rigid pipe (pigfem.fem.pipe)."""
+"""Tests of the disk pressed into a rigid pipe (pigfem.fem.disk.pipe)."""
 
 from __future__ import annotations
 
@@ -10,11 +10,11 @@ import pytest
 pytest.importorskip("skfem")
 pytest.importorskip("gmsh")
 
-from pigfem.disk import get_disk
-from pigfem.errors import InputError
-from pigfem.fem.disk import DiskSweep
-from pigfem.fem.pipe import PipeContact, PipeContactModel
-from pigfem.materials import Hencky
+from pigfem.core.disk import get_disk
+from pigfem.core.errors import InputError
+from pigfem.core.materials import Hencky
+from pigfem.fem.disk.pipe import PipeContact, PipeContactModel
+from pigfem.fem.disk.tip import DiskSweep
 
 MATERIAL = Hencky(12.25e6, 0.45)
 #: contact and tip load bend the same free length; the load patch differs (a corner
@@ -58,7 +58,7 @@ def test_contact_on_the_front_corner(sweep53):
 
 
 def test_close_to_tip_load(sweep53):
-    from pigfem.fem.disk import DiskModel, TipLoad
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     m, sw = sweep53
     tip = DiskModel(m.disk, MATERIAL, TipLoad(0.3), size=m.disk.t / 2).sweep([1.0, 3.0])

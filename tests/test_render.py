@@ -6,7 +6,7 @@ import pytest
 
 pv = pytest.importorskip("pyvista")
 
-from pigfem import render  # noqa: E402
+from pigfem.report import render  # noqa: E402
 
 #: a 60-segment polygon underestimates the revolved volume by ~(2 pi / 60)^2 / 6 relative
 TOL_POLYGON = 2e-3
@@ -86,15 +86,20 @@ def test_scene_data_loads_only_what_it_needs(tmp_path):
     # the BEM scene needs neither gmsh nor scikit-fem (nor PyVista for its data)
     assert (
         _modules_after(
-            f"from pigfem.scenes import scene_data; scene_data('bem-beam', {cache!r}, nodes=60)"
+            "from pigfem.report.scenes import scene_data; "
+            f"scene_data('bem-beam', {cache!r}, nodes=60)"
         )
         == ""
     )
     # the disk scene solves the FEM once; from the cache it imports no solver at all
-    first = _modules_after(f"from pigfem.scenes import scene_data; scene_data('disk', {cache!r})")
+    first = _modules_after(
+        f"from pigfem.report.scenes import scene_data; scene_data('disk', {cache!r})"
+    )
     assert "skfem" in first
     assert (
-        _modules_after(f"from pigfem.scenes import scene_data; scene_data('disk', {cache!r})")
+        _modules_after(
+            f"from pigfem.report.scenes import scene_data; scene_data('disk', {cache!r})"
+        )
         == ""
     )
 
@@ -102,7 +107,7 @@ def test_scene_data_loads_only_what_it_needs(tmp_path):
 @pytest.mark.render
 @pytest.mark.parametrize("name", ["disk", "oversize-shapes", "hertz", "bem-beam"])
 def test_scene_renders_are_real_pictures(name, tmp_path, can_render):
-    from pigfem.scenes import render_scene
+    from pigfem.report.scenes import render_scene
 
     out = render_scene(name, tmp_path / f"{name}.png", cache_dir=tmp_path)
     _nonblank(out, render.WINDOW)

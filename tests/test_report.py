@@ -1,6 +1,6 @@
 import json
 
-from pigfem.report import environment, run_cases, write_report
+from pigfem.report.build import environment, run_cases, write_report
 from pigfem.verify import Case, compare
 
 

@@ -1,11 +1,11 @@
-"""Unit tests of the 1D Reynolds solver (pigfem.reynolds) and the thesis FDSCHEME."""
+"""Unit tests of the 1D Reynolds solver (pigfem.lubrication.reynolds) and the thesis FDSCHEME."""
 
 import numpy as np
 import pytest
 
-from pigfem.ehl_fixedpoint import fd_pressure
-from pigfem.errors import InputError
-from pigfem.reynolds import couette_poiseuille_flux, reynolds_pressure, slider_pressure
+from pigfem.core.errors import InputError
+from pigfem.lubrication.fixed_point import fd_pressure
+from pigfem.lubrication.reynolds import couette_poiseuille_flux, reynolds_pressure, slider_pressure
 
 L, H0, H1, U, ETA = 1.0, 1e-3, 2e-3, 5.0, 1e-3
 

@@ -8,13 +8,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pigfem.analytical import wall_force
+from pigfem.analytical.wall import wall_force
 from pigfem.cli import main
-from pigfem.disk import get_disk
-from pigfem.errors import GeometryError, InputError
-from pigfem.sweep import SweepResult, plot_sweep, process_pool, run_sweep
-from pigfem.sweep_models import MODELS, analytical_point
-from pigfem.sweep_spec import load_spec, parse_spec, point_key
+from pigfem.core.disk import get_disk
+from pigfem.core.errors import GeometryError, InputError
+from pigfem.sweep.models import MODELS, analytical_point
+from pigfem.sweep.run import SweepResult, plot_sweep, process_pool, run_sweep
+from pigfem.sweep.spec import load_spec, parse_spec, point_key
 
 BASE = {
     "model": "analytical",
@@ -275,7 +275,7 @@ def test_fem_contact_bad_point_is_recorded(tmp_path):
 
 @pytest.mark.slow
 def test_fem_tip_sweep_on_pool_and_dask(tmp_path):
-    pytest.importorskip("pigfem.fem.disk")
+    pytest.importorskip("pigfem.fem.disk.tip")
     distributed = pytest.importorskip("distributed")
     s = parse_spec(
         {
@@ -384,7 +384,7 @@ def test_cli_bad_spec_and_list(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_bench_runs():
-    from pigfem.sweep import bench
+    from pigfem.bench.sweep import bench_sweep as bench
 
     out = bench(n_points=4, cost=2, repeats=1)
     assert out["speedup_2_vs_1"] > 0 and out["pool1_per_point_s"] > 0

@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from pigfem.errors import ConvergenceError, InputError
+from pigfem.core.errors import ConvergenceError, InputError
 from pigfem.verify import Case, compare, observed_order, order_result, probe
 
 

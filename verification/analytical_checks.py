@@ -19,7 +19,7 @@ E_REF, NU_REF, MU_REF = 12.25e6, 0.45, 0.3
 
 
 def _residual(b, r, disk):
-    from pigfem.analytical import beta_residual
+    from pigfem.analytical.wall import beta_residual
 
     return beta_residual(b, r, disk)[0]
 
@@ -28,8 +28,8 @@ def _root_checks(results):
     import numpy as np
     from scipy.optimize import brentq
 
-    from pigfem.analytical import beta_residual, solve_beta
-    from pigfem.disk import get_disk
+    from pigfem.analytical.wall import beta_residual, solve_beta
+    from pigfem.core.disk import get_disk
     from pigfem.verify import compare, timed
 
     for clamping in CLAMPINGS:
@@ -62,7 +62,7 @@ def _quad_check(results):
     import numpy as np
     from scipy.integrate import quad
 
-    from pigfem.analytical import hoop_integral
+    from pigfem.analytical.wall import hoop_integral
     from pigfem.verify import compare, timed
 
     beta, k = 2.5, 0.8
@@ -86,8 +86,8 @@ def _quad_check(results):
 def _moving_check(results):
     import numpy as np
 
-    from pigfem.analytical import wall_force
-    from pigfem.disk import get_disk
+    from pigfem.analytical.wall import wall_force
+    from pigfem.core.disk import get_disk
     from pigfem.verify import compare, timed
 
     disk = get_disk("bh-53")
@@ -123,7 +123,7 @@ def _moving_check(results):
             source="thesis Eq. 3.17",
         )
     )
-    from pigfem.disk import mu_from_forces
+    from pigfem.core.disk import mu_from_forces
 
     mu_back = mu_from_forces(mov.faxial, mov.fcirc)
     results.append(
@@ -141,8 +141,8 @@ def _moving_check(results):
 def _stability():
     import numpy as np
 
-    from pigfem.analytical import wall_force
-    from pigfem.disk import get_disk
+    from pigfem.analytical.wall import wall_force
+    from pigfem.core.disk import get_disk
     from pigfem.verify import probe
 
     def sane(w):

@@ -70,7 +70,7 @@ def _winkler_ratio(match):
 
 
 def compute(level):
-    from pigfem.ehl import GW_CONSTANT, WINKLER_CONSTANT
+    from pigfem.lubrication import GW_CONSTANT, WINKLER_CONSTANT
     from pigfem.verify import timed
 
     results = []
@@ -100,7 +100,7 @@ def compute(level):
     results.append(
         compare(
             NAME,
-            "pigfem.ehl.GW_CONSTANT vs 1/sqrt(2) [-]",
+            "pigfem.lubrication.ehl.GW_CONSTANT vs 1/sqrt(2) [-]",
             GW_CONSTANT,
             1.0 / math.sqrt(2.0),
             1e-15,

@@ -37,7 +37,7 @@ THESIS_FILM_TOL = 0.10
 
 def _rigid_capacity(inp, h_land: float) -> float:
     """Hydrodynamic load [N/m] of the undeformed chamfer-and-land face at a land film."""
-    from pigfem.reynolds import reynolds_pressure
+    from pigfem.lubrication.reynolds import reynolds_pressure
 
     land = inp.t - inp.tw * np.cos(inp.alpha)
     x = np.linspace(0.0, inp.t, 4001)

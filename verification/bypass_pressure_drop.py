@@ -25,7 +25,7 @@ THESIS_FINDING = (
 def _reynolds_ladder(level):
     import numpy as np
 
-    from pigfem.flow import TABLE_8_1, WATER
+    from pigfem.flow.pressure_drop import TABLE_8_1, WATER
 
     area = np.pi * TABLE_8_1.d**2 / 4.0
     flows = FLOWS_M3H[level]
@@ -44,8 +44,8 @@ def _fluids_cd(re, kind, friction_on="bypass"):
     from fluids.fittings import diffuser_sharp
     from fluids.friction import Churchill_1977
 
-    from pigfem.flow import TABLE_8_1 as g
-    from pigfem.flow import contraction_idelchik, deflector_disk_loss
+    from pigfem.flow.pressure_drop import TABLE_8_1 as g
+    from pigfem.flow.pressure_drop import contraction_idelchik, deflector_disk_loss
 
     fd = Churchill_1977(float(re), g.roughness / g.d)
     friction = K_from_f(fd, g.L, g.d if friction_on == "bypass" else g.D)
@@ -62,7 +62,7 @@ def compute(level: str):
     from fluids.fittings import diffuser_sharp, entrance_sharp
     from fluids.friction import Churchill_1977
 
-    from pigfem.flow import (
+    from pigfem.flow.pressure_drop import (
         TABLE_8_1,
         WATER,
         bypass_pressure_drop,
@@ -222,7 +222,7 @@ def compute(level: str):
 def _stability():
     import numpy as np
 
-    from pigfem.flow import TABLE_8_1, WATER, BypassGeometry, bypass_pressure_drop
+    from pigfem.flow.pressure_drop import TABLE_8_1, WATER, BypassGeometry, bypass_pressure_drop
     from pigfem.verify import probe
 
     g = TABLE_8_1

@@ -36,7 +36,7 @@ DISK_OVERSIZES = {"quick": (2.0, 5.0, 10.0), "full": (1.0, 2.0, 4.0, 6.0, 8.0, 1
 
 
 def _hertz(factor, delta, augmented, size=0.25, refine=2, width=None):
-    from pigfem.fem.hertz_fem import HertzFEM
+    from pigfem.fem.hertz import HertzFEM
 
     m0 = HertzFEM("linear", size=size, refine=refine, contact_width=width, max_indentation=delta)
     eps = factor * m0.contact.E_star / m0.contact.h
@@ -53,9 +53,9 @@ def _hertz(factor, delta, augmented, size=0.25, refine=2, width=None):
 
 
 def _disk(mu, oversizes, size_t):
-    from pigfem.disk import get_disk
-    from pigfem.fem.pipe import PipeContact, PipeContactModel
-    from pigfem.materials import Hencky
+    from pigfem.core.disk import get_disk
+    from pigfem.core.materials import Hencky
+    from pigfem.fem.disk.pipe import PipeContact, PipeContactModel
 
     d = get_disk("bh-53")
     sw = PipeContactModel(d, Hencky(12.25e6, 0.45), PipeContact(mu), size=size_t * d.t).sweep(

@@ -35,10 +35,10 @@ LEVELS = {
 
 
 def _patch_check(results, size):
-    from pigfem.disk import get_disk
-    from pigfem.fem.correction import E_LINEAR, MU, NU_LINEAR
-    from pigfem.fem.disk import DiskModel, TipLoad
-    from pigfem.materials import StVenantKirchhoff
+    from pigfem.core.disk import get_disk
+    from pigfem.core.materials import StVenantKirchhoff
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
+    from pigfem.studies.correction import E_LINEAR, MU, NU_LINEAR
     from pigfem.verify import compare
 
     disk = get_disk("bh-53")
@@ -81,7 +81,7 @@ def _patch_check(results, size):
 
 
 def compute(level: str):
-    from pigfem.fem.correction import correction_study
+    from pigfem.studies.correction import correction_study
     from pigfem.verify import compare
 
     cfg = LEVELS[level]

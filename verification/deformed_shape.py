@@ -4,7 +4,7 @@ Thesis Ch. 3.2.3, Fig. 3.11: the Baker Hughes disk (53.25 %, t = 15 mm) with the
 material at 1-6 % oversize. The analytical model bends the free part ``rp..rs`` into an arc
 of length ``l = rs - rp``, radius ``R = l / beta``, starting tangent to the undeformed
 mid-plane at the spacer edge and bending back toward -z, its end tangent at angle ``beta``
-(``beta`` from :func:`pigfem.analytical.solve_beta` for the pipe radius). The FEM mid-surface
+(``beta`` from :func:`pigfem.analytical.wall.solve_beta` for the pipe radius). The FEM mid-surface
 is the deformed image of ``z = 0, rp <= r <= rs`` at the same pipe radius (oversize at the
 outermost rim point). Reported: the Hausdorff distance between the two curves per oversize
 (informational against the thesis's "in agreement"); checked: its mesh independence and that
@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from pigfem.analytical.arc import analytical_arc, arc_beta
+from pigfem.studies.shape import hausdorff
 from pigfem.verify import Case, compare
 
 NAME = "deformed_shape"
@@ -34,51 +36,12 @@ CONTACT_TOL = 1e-6
 SIZES = {"quick": (1 / 3, 1 / 4.5), "full": (1 / 3, 1 / 4.5, 1 / 6)}  # [t]
 FORMS = {"quick": ("svk",), "full": ("svk", "hencky")}
 N_MID = 81
-N_ARC = 401
-
-
-def _arc_beta(disk, oversize_pct) -> float:
-    from pigfem.analytical import solve_beta
-
-    return float(solve_beta(disk.pipe_radius(oversize_pct), disk)[0])
-
-
-def analytical_arc(disk, oversize_pct, n: int = N_ARC) -> np.ndarray:
-    """Mid-surface of the analytical model, shape (2, n) [m], from the spacer edge to the rim.
-
-    Notes
-    -----
-    Thesis Eq. 3.3-3.6: arc of length ``l = rs - rp`` and angle ``beta``, centre
-    ``(rp, -R)``, :math:`R = l/\\beta`:
-
-    .. math:: r(\\alpha) = r_p + R \\sin\\alpha, \\quad z(\\alpha) = -R (1 - \\cos\\alpha),
-              \\quad 0 \\le \\alpha \\le \\beta
-    """
-    beta = _arc_beta(disk, oversize_pct)
-    R = disk.free_length / beta
-    a = np.linspace(0.0, beta, n)
-    return np.vstack([disk.rp + R * np.sin(a), -R * (1.0 - np.cos(a))])
-
-
-def _point_to_polyline(p, poly):
-    """Distance of points p (2, m) to the polyline poly (2, k) [m]."""
-    a, b = poly[:, :-1], poly[:, 1:]
-    ab = b - a
-    ap = p[:, :, None] - a[:, None, :]
-    s = np.clip(np.einsum("imk,ik->mk", ap, ab) / np.einsum("ik,ik->k", ab, ab), 0.0, 1.0)
-    d = ap - s[None] * ab[:, None, :]
-    return np.sqrt(np.einsum("imk,imk->mk", d, d)).min(axis=1)
-
-
-def hausdorff(c1, c2) -> float:
-    """Symmetric Hausdorff distance between two polylines (2, n) [m]."""
-    return float(max(_point_to_polyline(c1, c2).max(), _point_to_polyline(c2, c1).max()))
 
 
 def shapes(disk, form: str, size_t: float, oversizes=OVERSIZES):
     """FEM mid-surfaces, analytical arcs and their distances at the oversizes."""
-    from pigfem.fem.disk import DiskModel, TipLoad
-    from pigfem.fem.efit import linear_material
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
+    from pigfem.studies.efit import linear_material
 
     model = DiskModel(disk, linear_material(form, E, NU), TipLoad(MU), size=size_t * disk.t)
     sw = model.sweep(list(oversizes), keep_states=True)
@@ -95,7 +58,7 @@ def shapes(disk, form: str, size_t: float, oversizes=OVERSIZES):
         "length_ratio": np.array([np.linalg.norm(st, axis=0).sum() for st in steps])
         / disk.free_length,
         "end_slope": np.array([np.arctan2(-st[1, -1], st[0, -1]) for st in steps]),
-        "beta": np.array([_arc_beta(disk, d) for d in oversizes]),
+        "beta": np.array([arc_beta(disk, d) for d in oversizes]),
         "distance": np.array([hausdorff(m, a) for m, a in zip(mids, arcs, strict=True)]),
         "miss": np.array(miss),
         "sweep": sw,
@@ -103,7 +66,7 @@ def shapes(disk, form: str, size_t: float, oversizes=OVERSIZES):
 
 
 def compute(level: str):
-    from pigfem.disk import get_disk
+    from pigfem.core.disk import get_disk
 
     disk = get_disk("bh-53")
     results, series = [], {}

@@ -24,9 +24,9 @@ TOL_DEFAULT_MESH = 0.01
 
 
 def compute(level: str):
-    from pigfem.disk import get_disk
-    from pigfem.fem.disk import DiskModel, TipLoad
-    from pigfem.materials import StVenantKirchhoff
+    from pigfem.core.disk import get_disk
+    from pigfem.core.materials import StVenantKirchhoff
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
     from pigfem.verify import compare, order_result
 
     disk = get_disk("bh-53")

@@ -1,6 +1,6 @@
 """Disk FEM stability: near-incompressible, high clamping, large oversize, friction, thickness.
 
-Each entry runs a :class:`pigfem.fem.disk.DiskModel` sweep (displacement control at the rim
+Each entry runs a :class:`pigfem.fem.disk.tip.DiskModel` sweep (displacement control at the rim
 centre, oversize at the outermost rim point) and must converge with sane output (positive
 Fcirc rising with oversize, the outermost point on the pipe) or stop with a named pigfem
 error (``ConvergenceError`` naming the last converged oversize):
@@ -60,16 +60,16 @@ def _iterations(sw) -> int:
 
 
 def _sweep(disk, material, mu, oversizes, size_t):
-    from pigfem.fem.disk import DiskModel, TipLoad
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     return DiskModel(disk, material, TipLoad(mu), size=size_t * disk.t).sweep(list(oversizes))
 
 
 def entries(level: str):
     """(label, thunk) of every stability entry at a level."""
-    from pigfem.disk import get_disk
-    from pigfem.fem.disk import default_mooney_rivlin
-    from pigfem.materials import Hencky, StVenantKirchhoff
+    from pigfem.core.disk import get_disk
+    from pigfem.core.materials import Hencky, StVenantKirchhoff
+    from pigfem.fem.disk.tip import default_mooney_rivlin
 
     h = SIZE_T[level]
     ov = OVERSIZES[level]

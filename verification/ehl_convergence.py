@@ -32,7 +32,7 @@ ROUNDOFF = 1e-10
 
 
 def _quantities(sol):
-    from pigfem.ehl import film_height_mean
+    from pigfem.lubrication import film_height_mean
 
     sig = sol.params.sigma
     on = (sol.x >= 0.0) & (sol.x <= sol.params.chamfer)
@@ -47,7 +47,7 @@ def _quantities(sol):
 
 
 def compute(level):
-    from pigfem.ehl import EHLParams, solve_ehl
+    from pigfem.lubrication import EHLParams, solve_ehl
     from pigfem.verify import timed
 
     p = EHLParams()

@@ -1,7 +1,8 @@
 """Limits of the Winkler-EHL model at Table 5.1: dry contact, the inlet-limited film, Stribeck.
 
 - ``u -> 0``: the film pressure vanishes and ``Pt(h) = Pa(h)`` node by node (Lambert W, see
-  :func:`pigfem.ehl.dry_film_height`), so mu tends to ``mu_dry int Pa / Fwall``. That is above
+  :func:`pigfem.lubrication.footprint.dry_film_height`), so mu tends to
+  ``mu_dry int Pa / Fwall``. That is above
   ``mu_dry`` because the Winkler springs add ``K int h`` to the load (conservation < 1).
 - ``eta u -> inf``: the inlet node keeps ``K h = Pa(h)`` (``Pf(a+) = 0``, zero indentation),
   and the film can only converge from there, so the film tends to that inlet value
@@ -36,11 +37,11 @@ NODES = {"quick": 400, "full": 1600}
 
 
 def compute(level):
-    from pigfem.ehl import EHLParams, _geometry, dry_film_height, solve_ehl, stribeck
+    from pigfem.lubrication import EHLParams, dry_film_height, geometry_of, solve_ehl, stribeck
 
     n = NODES[level]
     p = EHLParams()
-    g = _geometry(p)
+    g = geometry_of(p)
     results, series = [], {}
     # dry limit
     sol = solve_ehl(p, 1e-6, n_nodes=n)
@@ -156,7 +157,7 @@ def compute(level):
 
 
 def figures(run, outdir):
-    from pigfem.ehl import StribeckCurve, plot_stribeck
+    from pigfem.lubrication import StribeckCurve, plot_stribeck
 
     s = run.series["stribeck"]
     curve = StribeckCurve(

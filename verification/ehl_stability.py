@@ -65,7 +65,7 @@ def _inputs(level):
 
 
 def compute(level):
-    from pigfem.ehl import EHLParams, solve_ehl
+    from pigfem.lubrication import EHLParams, solve_ehl
     from pigfem.verify import probe
 
     entries = []

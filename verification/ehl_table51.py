@@ -49,7 +49,7 @@ def _chamfer_peak(sol):
 def compute(level):
     import dataclasses
 
-    from pigfem.ehl import EHLParams, film_height_mean, solve_ehl
+    from pigfem.lubrication import EHLParams, film_height_mean, solve_ehl
 
     n = NODES[level]
     p = EHLParams()

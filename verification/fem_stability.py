@@ -40,7 +40,13 @@ def _block(n=2, lo=0.0):
 
 
 def _materials():
-    from pigfem.materials import Hencky, LinearElastic, MooneyRivlin, NeoHooke, StVenantKirchhoff
+    from pigfem.core.materials import (
+        Hencky,
+        LinearElastic,
+        MooneyRivlin,
+        NeoHooke,
+        StVenantKirchhoff,
+    )
 
     return {
         "LinearElastic": LinearElastic(E, 0.3),
@@ -85,8 +91,8 @@ def _fail_options():
 
 
 def _hencky_block(load_scale, nu=0.3):
+    from pigfem.core.materials import Hencky
     from pigfem.fem.solid import Couple, Fix, SolidProblem, Traction
-    from pigfem.materials import Hencky
 
     limit = E / (1.0 - nu**2) / math.e
     conds = [
@@ -101,7 +107,7 @@ def _hencky_block(load_scale, nu=0.3):
 
 def limit_load_control():
     """Last converged load factor when loading to 1.2 x the limit load (expects an error)."""
-    from pigfem.errors import ConvergenceError
+    from pigfem.core.errors import ConvergenceError
 
     prob = _hencky_block(1.2)
     try:
@@ -178,7 +184,7 @@ def _rotation(angle_deg, mat):
 
 
 def stability_entries():
-    from pigfem.materials import Hencky, MooneyRivlin, NeoHooke
+    from pigfem.core.materials import Hencky, MooneyRivlin, NeoHooke
 
     entries = []
     for nu in (0.45, 0.49, 0.499, 0.4999):

@@ -55,7 +55,7 @@ SWEEP = {
 
 
 def _ladder(level):
-    from pigfem.fem.hertz_fem import HertzFEM
+    from pigfem.fem.hertz import HertzFEM
 
     rows = []
     for size in LADDER[level]:
@@ -77,8 +77,8 @@ def _ladder(level):
 
 
 def compute(level):
-    from pigfem.fem.hertz_fem import HertzFEM
-    from pigfem.hertz import effective_modulus, winkler_line_contact, winkler_stiffness
+    from pigfem.analytical.hertz import effective_modulus, winkler_line_contact, winkler_stiffness
+    from pigfem.fem.hertz import HertzFEM
 
     results, series = [], {}
     rows = _ladder(level)

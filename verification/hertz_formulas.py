@@ -38,7 +38,7 @@ def _matched_constants(F):
     """K2 / E* from Winkler = Hertz for the half-width and for the peak, by root finding."""
     from scipy.optimize import brentq
 
-    from pigfem.hertz import effective_modulus, hertz_line_contact, winkler_line_contact
+    from pigfem.analytical.hertz import effective_modulus, hertz_line_contact, winkler_line_contact
 
     Es = effective_modulus(E, NU)
     h = hertz_line_contact(F, R, Es)
@@ -58,7 +58,7 @@ def _axis_integral(F, nu, depth, disc):
     """Approach by quadrature of the plane-strain axis strain (McEwen; plus the disc terms)."""
     from scipy.integrate import quad
 
-    from pigfem.hertz import hertz_line_contact
+    from pigfem.analytical.hertz import hertz_line_contact
 
     h = hertz_line_contact(F, R, E / (1 - nu**2))
     a, p0 = h.half_width, h.peak_pressure
@@ -78,7 +78,7 @@ def _axis_integral(F, nu, depth, disc):
 def compute(level):
     from scipy.integrate import quad
 
-    from pigfem import hertz as hz
+    from pigfem.analytical import hertz as hz
 
     results = []
     c = _matched_constants(3.0e5)

@@ -42,16 +42,17 @@ def exact(nu):
 def solve(nu, formulation, n, unstructured=False):
     """Relative L2 displacement error and DOF count on ``n`` radial elements.
 
-    ``unstructured=True`` meshes the section with gmsh (:func:`pigfem.mesh.rectangle_mesh`,
-    element size ``(B - A) / n``, named boundaries from the physical groups).
+    ``unstructured=True`` meshes the section with gmsh
+    (:func:`pigfem.mesh.geometry.rectangle_mesh`, element size ``(B - A) / n``, named
+    boundaries from the physical groups).
     """
     from skfem import MeshTri
 
+    from pigfem.core.materials import LinearElastic
     from pigfem.fem.solid import Fix, Pressure, SolidProblem
-    from pigfem.materials import LinearElastic
 
     if unstructured:
-        from pigfem.mesh import rectangle_mesh
+        from pigfem.mesh.geometry import rectangle_mesh
 
         size = (B - A) / n
         mesh = rectangle_mesh(B - A, HEIGHT, size, origin=(A, 0.0), structured=False).mesh
@@ -137,7 +138,7 @@ def compute(level):
 
 
 def figures(run, outdir):
-    from pigfem.plots import ladder_plot
+    from pigfem.verify.plots import ladder_plot
 
     return [
         ladder_plot(

@@ -4,7 +4,7 @@ Thesis Ch. 3.2.1, Fig. 3.7 (clamping 53.25 / 62.28 / 76 %, oversize to 7 % and t
 Fig. 3.8 (thickness 13 / 15 / 20 mm at 53.25 %): the "linear" material (E = 12.25 MPa,
 nu = 0.45) in both large-deformation forms (St.Venant-Kirchhoff and Hencky; the thesis does
 not say which its ADINA model used) against pigfem's assumed Mooney-Rivlin material (the
-thesis's constants are unpublished; see :func:`pigfem.fem.disk.default_mooney_rivlin`).
+thesis's constants are unpublished; see :func:`pigfem.fem.disk.tip.default_mooney_rivlin`).
 
 Checks (pigfem's own expectations): Fcirc increases with oversize; at small oversize (rim
 centre displacement, where the strains are small) every form approaches the Mooney-Rivlin
@@ -61,14 +61,14 @@ def _label(name, t):
 
 
 def _disk(name, t):
-    from pigfem.disk import get_disk
+    from pigfem.core.disk import get_disk
 
     return get_disk(name) if t is None else get_disk(name, t=t)
 
 
 def _materials(forms):
-    from pigfem.fem.disk import default_mooney_rivlin
-    from pigfem.fem.efit import linear_material
+    from pigfem.fem.disk.tip import default_mooney_rivlin
+    from pigfem.studies.efit import linear_material
 
     mats = {f: linear_material(f, E, NU) for f in forms}
     mats["mr"] = default_mooney_rivlin(E, NU)
@@ -77,8 +77,8 @@ def _materials(forms):
 
 def small_strain(disk, forms=("svk", "hencky"), oversizes=SMALL_OVERSIZES):
     """Fcirc [N/rad] and rim rotation [rad] at small load-point oversizes, per material."""
-    from pigfem.fem.disk import DiskModel, TipLoad
-    from pigfem.materials import LinearElastic
+    from pigfem.core.materials import LinearElastic
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     mats = _materials(forms)
     mats["linear"] = LinearElastic(E, NU)
@@ -104,7 +104,7 @@ def max_log_strain(model, x) -> float:
 
 def curves(disk, oversizes, forms):
     """Outermost-point sweeps per material (partial: a failing material keeps its points)."""
-    from pigfem.fem.disk import DiskModel, TipLoad
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     out = {}
     for key, mat in _materials(forms).items():
@@ -183,7 +183,7 @@ def _small_results(disk, forms):
 
 
 def compute(level: str):
-    from pigfem.fem.efit import fit_linear_E
+    from pigfem.studies.efit import fit_linear_E
 
     forms = FORMS[level]
     oversizes = OVERSIZES[level]
@@ -278,7 +278,7 @@ def compute(level: str):
             )
         )
     if level == "full":
-        # the one-solve-per-material fit of pigfem.fem.efit reproduces the sweep's value
+        # the one-solve-per-material fit of pigfem.studies.efit reproduces the sweep's value
         fit = fit_linear_E(base, _materials(())["mr"], EFIT_OVERSIZE, forms[0], nu=NU, mu=MU)
         results.append(
             compare(

@@ -63,8 +63,8 @@ def solve(nu, formulation, order, ny):
     """Relative L2 error, tip deflection ratio and DOFs on ``4 ny x ny`` cells."""
     from skfem import MeshTri
 
+    from pigfem.core.materials import LinearElastic
     from pigfem.fem.solid import Fix, SolidProblem, Traction
-    from pigfem.materials import LinearElastic
 
     mesh = MeshTri.init_tensor(np.linspace(0, L, 4 * ny + 1), np.linspace(-D / 2, D / 2, ny + 1))
     mesh = mesh.with_defaults()

@@ -146,7 +146,7 @@ def solve(material, formulation, n):
 
 
 def _runs():
-    from pigfem.materials import MooneyRivlin, StVenantKirchhoff
+    from pigfem.core.materials import MooneyRivlin, StVenantKirchhoff
 
     return (
         ("StVenantKirchhoff nu=0.3", StVenantKirchhoff(E, 0.3), "displacement"),
@@ -210,7 +210,7 @@ def compute(level):
 
 
 def figures(run, outdir):
-    from pigfem.plots import ladder_plot
+    from pigfem.verify.plots import ladder_plot
 
     return [
         ladder_plot(

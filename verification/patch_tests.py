@@ -37,7 +37,13 @@ def _block(r0, r1, z0, z1, n, seed=0, distort=0.25):
 
 
 def _materials(incompressible):
-    from pigfem.materials import Hencky, LinearElastic, MooneyRivlin, NeoHooke, StVenantKirchhoff
+    from pigfem.core.materials import (
+        Hencky,
+        LinearElastic,
+        MooneyRivlin,
+        NeoHooke,
+        StVenantKirchhoff,
+    )
 
     E, nu = 1.0e6, 0.3
     mats = {

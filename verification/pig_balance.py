@@ -20,8 +20,8 @@ OVERSIZES_PCT = (1.0, 3.0, 5.6)
 
 
 def _design(oversize_pct=None, bypass_diameter=0.0, **kw):
-    from pigfem.disk import get_disk_spec
-    from pigfem.pig import PigDesign, oversize_for_pipe_diameter
+    from pigfem.core.disk import get_disk_spec
+    from pigfem.flow.balance import PigDesign, oversize_for_pipe_diameter
 
     spec = get_disk_spec(DISK_NAME)
     if oversize_pct is None:
@@ -45,9 +45,9 @@ def compute(level: str):
     from fluids.fittings import diffuser_sharp
     from fluids.friction import Churchill_1977
 
-    from pigfem.analytical import wall_force
-    from pigfem.flow import WATER, contraction_idelchik
-    from pigfem.pig import pig_balance
+    from pigfem.analytical.wall import wall_force
+    from pigfem.flow.pressure_drop import WATER, contraction_idelchik
+    from pigfem.studies.pig import pig_balance
     from pigfem.verify import compare, timed
 
     results = []
@@ -217,7 +217,7 @@ def compute(level: str):
 
 
 def _stability():
-    from pigfem.pig import pig_balance
+    from pigfem.studies.pig import pig_balance
     from pigfem.verify import probe
 
     D = _design().pipe_diameter

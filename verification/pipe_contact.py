@@ -1,9 +1,9 @@
 """The sealing disk pressed into a rigid pipe wall against the thesis's tip-load model.
 
-pigfem's :class:`~pigfem.fem.pipe.PipeContactModel` closes a rigid pipe on the disk (its
+pigfem's :class:`~pigfem.fem.disk.pipe.PipeContactModel` closes a rigid pipe on the disk (its
 radius stepped from rs to the target, so the oversize is exact) with full-slip Coulomb
 friction backward (-z, the pig travels +z); Fcirc is the integrated contact pressure per
-radian. It is compared with the tip-load :class:`~pigfem.fem.disk.DiskModel` (the thesis's
+radian. It is compared with the tip-load :class:`~pigfem.fem.disk.tip.DiskModel` (the thesis's
 frictional rim load, spread over the front corner) at mu = 0, 0.25, 0.3, 0.9 for bh-53 (the
 53.25 % disk), and runs 0-7 % for the three clamping rates (bh-53, bh-62, bh-76) with Hencky
 (SVK loses material stability at the 76 % disk's spacer edge past about 3.7 %).
@@ -49,13 +49,13 @@ SIZE_T = {"quick": 1 / 2, "full": 1 / 3}
 
 
 def _material(name="hencky"):
-    from pigfem.materials import Hencky, default_mooney_rivlin
+    from pigfem.core.materials import Hencky, default_mooney_rivlin
 
     return Hencky(E, NU) if name == "hencky" else default_mooney_rivlin(E, NU)
 
 
 def _contact_run(disk, mu, oversizes, size, material="hencky"):
-    from pigfem.fem.pipe import PipeContact, PipeContactModel
+    from pigfem.fem.disk.pipe import PipeContact, PipeContactModel
 
     m = PipeContactModel(disk, _material(material), PipeContact(mu), size=size)
     sw = m.sweep(oversizes, keep_states=True, partial=True)
@@ -66,8 +66,8 @@ def _contact_run(disk, mu, oversizes, size, material="hencky"):
 
 
 def compute(level):
-    from pigfem.disk import get_disk
-    from pigfem.fem.disk import DiskModel, TipLoad
+    from pigfem.core.disk import get_disk
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     results, series = [], {}
     ov = OVERSIZES[level]

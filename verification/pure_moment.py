@@ -3,9 +3,9 @@
 Thesis Ch. 3.2.2: "the analytical model is also validated by applying a moment (therefore
 not applying radial compression). The deviation between the moment loaded FEM model and the
 analytical model was less than 3 %." pigfem loads the rim face with a radial traction linear
-in z (zero net force, :class:`pigfem.fem.moment.MomentModel`), reads the rim rotation
+in z (zero net force, :class:`pigfem.fem.disk.moment.MomentModel`), reads the rim rotation
 ``beta`` from the FEM, and compares the couple the deformed rim carries with the analytical
-internal moment ``Mc + Mt + Mtheta`` at that ``beta`` (:func:`pigfem.analytical.moments`;
+internal moment ``Mc + Mt + Mtheta`` at that ``beta`` (:func:`pigfem.analytical.wall.moments`;
 with no wall the arc end is free, so the arc geometry ``R = l / beta`` alone sets the hoop
 term). The linear material in both large-deformation forms (SVK and Hencky), E 12.25 MPa,
 nu 0.45, Baker Hughes disk at 53.25 %.
@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from pigfem.analytical.plate import analytical_beta, analytical_moment, plate_rotation
 from pigfem.verify import Case, compare, order_result
 
 NAME = "pure_moment"
@@ -41,77 +42,24 @@ PLATE_ORDER_TOL = 0.15
 PLATE_THICKNESSES = (0.015, 0.0075, 0.00375)  # [m]
 #: the consistent rim loads reproduce the couple of a linear traction to round-off
 PATTERN_TOL = 1e-12
-#: points of the beta table that inverts the analytical moment
-BETA_TABLE = 20001
 SIZES = {"quick": (1 / 3, 1 / 4.5), "full": (1 / 3, 1 / 6)}  # [t]
 FORMS = ("svk", "hencky")
 
 
-def plate_rotation(disk, moment, E=E, nu=NU) -> float:
-    """Rim rotation [rad] of a Kirchhoff annular plate under an edge moment per radian.
-
-    Parameters
-    ----------
-    disk : SealingDisk
-        Inner edge ``a = rp`` clamped, outer edge ``b = rs`` free.
-    moment : float
-        Edge moment per radian [N m/rad] (``m_b b``).
-    E, nu : float
-        Young's modulus [Pa] and Poisson's ratio [-].
-
-    Notes
-    -----
-    Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells, Sec. 17: with no lateral
-    load the slope is :math:`\\theta = C_1 r + C_2 / r`; :math:`\\theta(a) = 0` and
-    :math:`m_r(b) = D (\\theta' + \\nu \\theta / r) = m_b` give
-
-    .. math:: \\theta(b) = \\frac{m_b (b - a^2/b)}{D [(1 + \\nu) + (1 - \\nu) a^2 / b^2]},
-              \\quad D = \\frac{E t^3}{12 (1 - \\nu^2)}
-    """
-    a, b, t = disk.rp, disk.rs, disk.t
-    D = E * t**3 / (12.0 * (1.0 - nu**2))
-    c1 = moment / b / (D * ((1.0 + nu) + (1.0 - nu) * a**2 / b**2))
-    return float(c1 * (b - a**2 / b))
-
-
-def analytical_moment(disk, beta):
-    """``Mc + Mt + Mtheta`` [N m/rad] of the analytical model at arc angles ``beta``."""
-    from pigfem.analytical import moments
-
-    m = moments(np.asarray(beta, dtype=float), disk, E, NU)
-    return m["Mc"] + m["Mt"] + m["Mtheta"]
-
-
-def analytical_beta(disk, moment):
-    """Arc angle [rad] at which ``Mc + Mt + Mtheta`` equals ``moment`` [N m/rad].
-
-    The internal moment increases monotonically with ``beta`` on (0, pi), so a dense
-    table and linear interpolation (error below 1e-6 rad) invert it.
-    """
-    grid = np.linspace(1e-4, np.pi - 1e-4, BETA_TABLE)
-    table = analytical_moment(disk, grid)
-    m = np.asarray(moment, dtype=float)
-    if np.any(m <= table[0]) or np.any(m >= table[-1]):
-        from pigfem.errors import InputError
-
-        raise InputError("moment outside the analytical model's range (0, pi)")
-    return np.interp(m, table, grid)
-
-
 def moment_sweep(disk, form, size_t, betas=BETAS):
     """FEM pure-moment states loaded with the analytical moments of ``betas``."""
-    from pigfem.fem.efit import linear_material
-    from pigfem.fem.moment import MomentModel
+    from pigfem.fem.disk.moment import MomentModel
+    from pigfem.studies.efit import linear_material
 
     model = MomentModel(disk, linear_material(form, E, NU), size=size_t * disk.t)
-    return model, model.solve(analytical_moment(disk, betas))
+    return model, model.solve(analytical_moment(disk, betas, E, NU))
 
 
 def plate_limit():
     """FEM and Kirchhoff rim rotation at a small moment for decreasing thickness."""
-    from pigfem.disk import get_disk
-    from pigfem.fem.moment import MomentModel
-    from pigfem.materials import LinearElastic
+    from pigfem.core.disk import get_disk
+    from pigfem.core.materials import LinearElastic
+    from pigfem.fem.disk.moment import MomentModel
 
     rows = []
     for t in PLATE_THICKNESSES:
@@ -119,13 +67,13 @@ def plate_limit():
         model = MomentModel(disk, LinearElastic(E, NU))
         moment = SMALL_LOAD * E * model.unit_moment
         sw = model.solve([moment])
-        ref = plate_rotation(disk, sw.points[0].moment)
+        ref = plate_rotation(disk, sw.points[0].moment, E, NU)
         rows.append((t, sw.points[0].beta, ref, sw.dofs, sw.runtime_s, disk.free_length))
     return rows
 
 
 def compute(level: str):
-    from pigfem.disk import get_disk
+    from pigfem.core.disk import get_disk
 
     disk = get_disk("bh-53")
     results, series = [], {}
@@ -133,7 +81,7 @@ def compute(level: str):
         model, sw = moment_sweep(disk, form, SIZES[level][0])
         beta = sw.column("beta")
         m_fem = sw.column("moment")
-        m_an = analytical_moment(disk, beta)
+        m_an = analytical_moment(disk, beta, E, NU)
         for i in range(beta.size):
             results.append(
                 compare(
@@ -151,7 +99,7 @@ def compute(level: str):
                     "beam at rp: no plate modulus E/(1-nu^2), no hoop curvature",
                 )
             )
-        beta_an = analytical_beta(disk, m_fem)
+        beta_an = analytical_beta(disk, m_fem, E, NU)
         for i in range(beta.size):
             results.append(
                 compare(
@@ -175,7 +123,7 @@ def compute(level: str):
             grid = np.linspace(0.02, max(1.2, float(beta.max())), 60)
             series["moment_analytical"] = {
                 "x": grid.tolist(),
-                "y": analytical_moment(disk, grid).tolist(),
+                "y": analytical_moment(disk, grid, E, NU).tolist(),
             }
             results.append(
                 compare(

@@ -33,7 +33,7 @@ def _mesh(n, kind):
 
 
 def _error(solver, n, kind):
-    from pigfem.reynolds import slider_pressure
+    from pigfem.lubrication.reynolds import slider_pressure
 
     x = _mesh(n, kind)
     h = H1 - (H1 - H0) * x / L
@@ -43,8 +43,8 @@ def _error(solver, n, kind):
 
 
 def compute(level):
-    from pigfem.ehl_fixedpoint import fd_pressure
-    from pigfem.reynolds import reynolds_pressure
+    from pigfem.lubrication.fixed_point import fd_pressure
+    from pigfem.lubrication.reynolds import reynolds_pressure
     from pigfem.verify import timed
 
     results, series = [], {}

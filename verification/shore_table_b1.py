@@ -18,7 +18,7 @@ TABLE_B1 = {
 
 
 def compute(level: str):
-    from pigfem.materials import shore_to_E_bs, shore_to_E_gent
+    from pigfem.core.materials import shore_to_E_bs, shore_to_E_gent
     from pigfem.verify import timed
 
     results = []

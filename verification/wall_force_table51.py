@@ -16,8 +16,8 @@ REF_FWALL = 410.0
 
 
 def compute(level: str):
-    from pigfem.analytical import wall_force
-    from pigfem.disk import get_disk
+    from pigfem.analytical.wall import wall_force
+    from pigfem.core.disk import get_disk
     from pigfem.verify import timed
 
     disk = get_disk("bh-53", chamfer=INPUTS["chamfer"])

@@ -7,18 +7,18 @@ displacement and stress (:mod:`.interior`), the cantilever verification problem
 (:mod:`.beam`) and the BEM lubrication model of Ch. 7 (:mod:`.lubrication`).
 """
 
-from .assembly import BemSolution, BoundaryConditions, assemble, solve
-from .beam import (
+from pigfem.bem.assembly import BemSolution, BoundaryConditions, assemble, solve
+from pigfem.bem.beam import (
     CantileverProblem,
     exact_displacement,
     exact_stress,
     solve_cantilever,
     tip_deflection,
 )
-from .geometry import BoundaryMesh, polygon_mesh
-from .interior import boundary_value, interior_displacement, interior_stress
-from .kelvin import kelvin_T, kelvin_U, stokeslet, stresslet
-from .lubrication import TABLE_7_1, LubricationInput, solve_lubrication
+from pigfem.bem.geometry import BoundaryMesh, polygon_mesh
+from pigfem.bem.interior import boundary_value, interior_displacement, interior_stress
+from pigfem.bem.kelvin import kelvin_T, kelvin_U, stokeslet, stresslet
+from pigfem.bem.lubrication import TABLE_7_1, LubricationInput, solve_lubrication
 
 __all__ = [
     "TABLE_7_1",

@@ -23,10 +23,9 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 
-from ..errors import GeometryError, InputError
-from .geometry import BoundaryMesh
-from .kelvin import check_nu, kelvin_UT
-from .quadrature import (
+from pigfem.bem.geometry import BoundaryMesh
+from pigfem.bem.kelvin import check_nu, kelvin_UT
+from pigfem.bem.quadrature import (
     NEAR_LIMIT,
     classify,
     distance_to_elements,
@@ -34,6 +33,7 @@ from .quadrature import (
     integrate_pairs,
     pair_rule,
 )
+from pigfem.core.errors import GeometryError, InputError
 
 __all__ = [
     "BemMatrices",

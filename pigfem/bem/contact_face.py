@@ -20,10 +20,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import solve_banded
 
-from ..errors import InputError
-from ..reynolds import reynolds_pressure
-from .assembly import BoundaryConditions, assemble, shear_modulus, solve_system
-from .geometry import BoundaryMesh
+from pigfem.bem.assembly import BoundaryConditions, assemble, shear_modulus, solve_system
+from pigfem.bem.geometry import BoundaryMesh
+from pigfem.core.errors import InputError
+from pigfem.lubrication.reynolds import reynolds_pressure
 
 __all__ = [
     "CAVITATION_WIDTH",

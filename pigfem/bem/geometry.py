@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import GeometryError, InputError
+from pigfem.core.errors import GeometryError, InputError
 
 __all__ = ["BoundaryMesh", "graded_breaks", "polygon_mesh"]
 

@@ -4,7 +4,7 @@ Interior values come from Somigliana's identities with the solved boundary data.
 the boundary are integrated by the graded near rule of :mod:`pigfem.bem.quadrature`
 (adaptive subdivision towards the foot point), which keeps the near-singular ``1/r`` and
 ``1/r^2`` kernels accurate down to ``NEAR_LIMIT`` element lengths from the boundary; closer
-points raise :class:`~pigfem.errors.GeometryError` (evaluate boundary values there).
+points raise :class:`~pigfem.core.errors.GeometryError` (evaluate boundary values there).
 
 Near-boundary accuracy: within about one element length of the boundary the stress is set by
 the tangential derivative of the linear boundary interpolant, which is first order and
@@ -16,10 +16,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import GeometryError, InputError
-from .assembly import BemSolution
-from .kelvin import kelvin_D, kelvin_S, kelvin_T, kelvin_U
-from .quadrature import classify, distance_to_elements, integrate_pairs, pair_rule
+from pigfem.bem.assembly import BemSolution
+from pigfem.bem.kelvin import kelvin_D, kelvin_S, kelvin_T, kelvin_U
+from pigfem.bem.quadrature import classify, distance_to_elements, integrate_pairs, pair_rule
+from pigfem.core.errors import GeometryError, InputError
 
 __all__ = ["boundary_value", "interior_displacement", "interior_stress"]
 

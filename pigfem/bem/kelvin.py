@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import InputError
+from pigfem.core.errors import InputError
 
 __all__ = [
     "check_nu",

@@ -9,7 +9,8 @@ converging chamfer) carries
 - the asperity pressure (Greenwood-Williamson, exponential heights, THESIS.md Eq. 7.3-7.4)
   ``Pa = (sqrt 2 / 2) Ks E / (1 - nu^2) exp(-h / sigma)`` (any sign of ``h``),
 - the fluid pressure ``Pf`` of the steady 1D Reynolds equation along the face
-  (:func:`pigfem.reynolds.reynolds_pressure`, wall moving at ``-u`` in the disk's frame,
+  (:func:`pigfem.lubrication.reynolds.reynolds_pressure`, wall moving at ``-u`` in the disk's
+  frame,
   ambient pressure at both face ends), with a half-Sommerfeld cavitation clip and the film
   thickness floored at ``FILM_FLOOR sigma`` where the asperities are pressed below their mean
   plane (the thesis replaces ``h < 0`` by ``sigma / 10``),
@@ -38,9 +39,9 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
-from ..errors import ConvergenceError, GeometryError, InputError
-from .contact_face import LAWS, ContactFace, node_integrals
-from .geometry import graded_breaks, polygon_mesh
+from pigfem.bem.contact_face import LAWS, ContactFace, node_integrals
+from pigfem.bem.geometry import graded_breaks, polygon_mesh
+from pigfem.core.errors import ConvergenceError, GeometryError, InputError
 
 __all__ = [
     "FILM_TOL",

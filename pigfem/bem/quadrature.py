@@ -22,8 +22,8 @@ from functools import cache
 
 import numpy as np
 
-from ..errors import GeometryError
-from .geometry import BoundaryMesh
+from pigfem.bem.geometry import BoundaryMesh
+from pigfem.core.errors import GeometryError
 
 __all__ = [
     "FAR_RATIO",

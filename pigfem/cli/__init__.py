@@ -1,7 +1,7 @@
 """The ``pigfem`` command line.
 
 Every subcommand has ``--json`` (SI units, snake_case keys) and prints a readable table
-otherwise. A :class:`~pigfem.errors.PigfemError` becomes one line on stderr and exit code 2;
+otherwise. A :class:`~pigfem.core.errors.PigfemError` becomes one line on stderr and exit code 2;
 a failed verification exits with 1. Each subcommand is a pair ``add_NAME(subparsers)`` /
 ``run_NAME(args)`` in the module of its model family; ``run_NAME`` imports its model lazily,
 so ``pigfem shore`` never loads gmsh or scikit-fem.
@@ -13,9 +13,9 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
-from ..errors import InputError, PigfemError
-from . import analytical, bem, ehl, fem, flow, sweep, verify
-from .common import _Parser
+from pigfem.cli import analytical, bem, ehl, fem, flow, sweep, verify
+from pigfem.cli.common import _Parser
+from pigfem.core.errors import InputError, PigfemError
 
 __all__ = ["build_parser", "main"]
 
@@ -41,7 +41,7 @@ _REGISTRY: list[Callable] = [
 
 def build_parser() -> argparse.ArgumentParser:
     """The full ``pigfem`` parser."""
-    from .. import __version__
+    from pigfem import __version__
 
     parser = _Parser(
         prog="pigfem",

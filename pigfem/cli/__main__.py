@@ -1,6 +1,6 @@
 """``python -m pigfem.cli``."""
 
-from . import main
+from pigfem.cli import main
 
 __all__: list[str] = []
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..errors import InputError
-from .common import add_disk_flags, disk_from_args, emit, format_table
+from pigfem.cli.common import add_disk_flags, disk_from_args, emit, format_table
+from pigfem.core.errors import InputError
 
 __all__ = ["add_shore", "add_wall_force", "run_shore", "run_wall_force"]
 
@@ -30,8 +30,8 @@ def add_wall_force(sub) -> None:
 
 
 def run_wall_force(args) -> int:
-    from ..analytical import wall_force
-    from ..disk import get_disk_spec
+    from pigfem.analytical.wall import wall_force
+    from pigfem.core.disk import get_disk_spec
 
     disk = disk_from_args(args)
     E = args.E
@@ -102,7 +102,7 @@ def add_shore(sub) -> None:
 
 
 def run_shore(args) -> int:
-    from ..materials import shore_to_E_bs, shore_to_E_gent
+    from pigfem.core.materials import shore_to_E_bs, shore_to_E_gent
 
     rows = [
         {"shore": s, "E_gent": shore_to_E_gent(s), "E_bs": shore_to_E_bs(s)} for s in args.shore

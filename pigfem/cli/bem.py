@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .common import _Parser, emit, format_table
+from pigfem.cli.common import _Parser, emit, format_table
 
 __all__ = ["add_bem", "run_bem_beam", "run_bem_lubrication"]
 
@@ -33,7 +33,7 @@ def add_bem(sub) -> None:
 
 
 def run_bem_beam(args) -> int:
-    from ..bem.beam import solve_cantilever
+    from pigfem.bem.beam import solve_cantilever
 
     bcs = "exact" if args.reference == "exact" else "thesis"
     r = solve_cantilever(args.nodes, bcs)
@@ -54,7 +54,7 @@ def run_bem_beam(args) -> int:
 
 
 def run_bem_lubrication(args) -> int:
-    from ..bem.lubrication import TABLE_7_1, solve_lubrication
+    from pigfem.bem.lubrication import TABLE_7_1, solve_lubrication
 
     r = solve_lubrication(TABLE_7_1, args.nodes, law=args.law)
     sig = TABLE_7_1.sigma

@@ -7,7 +7,7 @@ import json
 import sys
 from collections.abc import Callable, Sequence
 
-from ..errors import InputError
+from pigfem.core.errors import InputError
 
 __all__ = ["add_disk_flags", "disk_from_args", "emit", "format_table", "positive"]
 
@@ -76,8 +76,8 @@ def add_disk_flags(p: argparse.ArgumentParser) -> None:
 
 
 def disk_from_args(args):
-    """The :class:`~pigfem.disk.SealingDisk` named by ``--disk`` and the geometry flags."""
-    from ..disk import SealingDisk, get_disk
+    """The :class:`~pigfem.core.disk.SealingDisk` named by ``--disk`` and the geometry flags."""
+    from pigfem.core.disk import SealingDisk, get_disk
 
     over = {
         "rs": args.rs,

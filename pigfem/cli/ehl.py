@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from ..errors import InputError
-from .common import emit, format_table, positive
+from pigfem.cli.common import emit, format_table, positive
+from pigfem.core.errors import InputError
 
 __all__ = ["add_ehl", "add_stribeck", "run_ehl", "run_stribeck"]
 
@@ -54,7 +54,7 @@ def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
 
 
 def _ehl_params(args):
-    from ..ehl import EHLParams
+    from pigfem.lubrication import EHLParams
 
     kw = {
         "E": args.E,
@@ -66,8 +66,8 @@ def _ehl_params(args):
         "dp": args.dp,
     }
     if args.from_wall_force:
-        from ..analytical import wall_force
-        from ..disk import get_disk
+        from pigfem.analytical.wall import wall_force
+        from pigfem.core.disk import get_disk
 
         if args.beta is not None:
             raise InputError("--beta comes from the wall force model with --from-wall-force")
@@ -92,7 +92,7 @@ def add_ehl(sub) -> None:
 
 
 def run_ehl(args) -> int:
-    from ..ehl import solve_ehl
+    from pigfem.lubrication import solve_ehl
 
     params = _ehl_params(args)
     sol = solve_ehl(params, args.speed, n_nodes=args.nodes)
@@ -144,7 +144,7 @@ def add_stribeck(sub) -> None:
 def run_stribeck(args) -> int:
     import numpy as np
 
-    from ..ehl import plot_stribeck, stribeck
+    from pigfem.lubrication import plot_stribeck, stribeck
 
     if args.points < 2 or not args.speed_max > args.speed_min:
         raise InputError("need --points >= 2 and --speed-max > --speed-min")

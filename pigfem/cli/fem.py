@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import sys
 
-from ..errors import InputError
-from .common import _Parser, add_disk_flags, disk_from_args, emit, format_table, positive
+from pigfem.cli.common import _Parser, add_disk_flags, disk_from_args, emit, format_table, positive
+from pigfem.core.errors import InputError
 
 __all__ = [
     "add_correction",
@@ -77,7 +77,7 @@ def add_mesh(sub) -> None:
 
 
 def run_mesh(args) -> int:
-    from .. import mesh
+    from pigfem.mesh import geometry as mesh
 
     opts = {"element": args.element, "cache_dir": args.cache_dir, "use_cache": not args.no_cache}
     if args.geometry == "disk":
@@ -165,7 +165,7 @@ def add_disk(sub) -> None:
 
 
 def _disk_material(args):
-    from ..materials import LinearElastic, MooneyRivlin, material_by_name
+    from pigfem.core.materials import LinearElastic, MooneyRivlin, material_by_name
 
     if args.C10 is not None or args.C01 is not None:
         if args.material != "mooney-rivlin" or args.C10 is None or args.C01 is None:
@@ -177,14 +177,14 @@ def _disk_material(args):
 def run_disk(args) -> int:
     import time
 
-    from ..fem.disk import DiskModel, TipLoad
-    from ..fem.newton import NewtonOptions
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
+    from pigfem.fem.newton import NewtonOptions
 
     t0 = time.perf_counter()
     disk = disk_from_args(args)
     material = _disk_material(args)
     if args.load == "contact":
-        from ..fem.pipe import PipeContact, PipeContactModel
+        from pigfem.fem.disk.pipe import PipeContact, PipeContactModel
 
         model = PipeContactModel(disk, material, PipeContact(args.mu), size=args.size)
         kw = {}
@@ -291,7 +291,7 @@ def add_correction(sub) -> None:
 
 
 def run_correction(args) -> int:
-    from ..fem.correction import correction_study
+    from pigfem.studies.correction import correction_study
 
     def progress(c):
         if not args.json:
@@ -384,7 +384,7 @@ def add_hertz(sub) -> None:
 
 
 def run_hertz(args) -> int:
-    from ..fem.hertz_fem import HertzFEM
+    from pigfem.fem.hertz import HertzFEM
 
     deltas = [float(d) for d in args.indentation]
     model = HertzFEM(args.material, size=args.size, max_indentation=max(deltas))

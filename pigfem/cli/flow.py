@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from ..errors import InputError
-from .common import add_disk_flags, disk_from_args, emit, format_table, positive
+from pigfem.cli.common import add_disk_flags, disk_from_args, emit, format_table, positive
+from pigfem.core.errors import InputError
 
 __all__ = ["add_bypass", "add_pig", "run_bypass", "run_pig"]
 
@@ -111,9 +111,10 @@ def add_pig(sub) -> None:
 
 
 def run_pig(args) -> int:
-    from ..disk import get_disk_spec
-    from ..flow import Fluid
-    from ..pig import PigDesign, ehl_friction, pig_balance, resolve_oversize
+    from pigfem.core.disk import get_disk_spec
+    from pigfem.flow.balance import PigDesign, resolve_oversize
+    from pigfem.flow.pressure_drop import Fluid
+    from pigfem.studies.pig import ehl_friction, pig_balance
 
     disk = disk_from_args(args)
     E = args.E
@@ -189,7 +190,7 @@ def run_pig(args) -> int:
 
 
 def add_bypass(sub) -> None:
-    from ..flow import TABLE_8_1 as g
+    from pigfem.flow.pressure_drop import TABLE_8_1 as g
 
     p = sub.add_parser("bypass", help="bypass pressure drop, Churchill + Idelchik (Ch. 8)")
     flow = p.add_mutually_exclusive_group(required=True)
@@ -253,7 +254,7 @@ def add_bypass(sub) -> None:
 
 
 def run_bypass(args) -> int:
-    from ..flow import BypassGeometry, Fluid, bypass_pressure_drop
+    from pigfem.flow.pressure_drop import BypassGeometry, Fluid, bypass_pressure_drop
 
     geom = BypassGeometry(
         D=args.pipe_diameter,

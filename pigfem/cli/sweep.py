@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..errors import InputError
-from .common import emit, format_table
+from pigfem.cli.common import emit, format_table
+from pigfem.core.errors import InputError
 
 __all__ = ["add_sweep", "run_sweep"]
 
@@ -11,7 +11,7 @@ __all__ = ["add_sweep", "run_sweep"]
 def add_sweep(sub) -> None:
     p = sub.add_parser("sweep", help="parameter sweep from a TOML spec (process pool or Dask)")
     p.add_argument(
-        "spec", nargs="?", metavar="SPEC.toml", help="sweep spec (format: pigfem.sweep docs)"
+        "spec", nargs="?", metavar="SPEC.toml", help="sweep spec (format: pigfem.sweep.run docs)"
     )
     where = p.add_mutually_exclusive_group()
     where.add_argument(
@@ -35,8 +35,8 @@ def add_sweep(sub) -> None:
 def run_sweep(args) -> int:
     from contextlib import nullcontext
 
-    from .. import sweep
-    from ..sweep_models import MODELS
+    from pigfem.sweep import run as sweep
+    from pigfem.sweep.models import MODELS
 
     if args.list_models:
         models = {

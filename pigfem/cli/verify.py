@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import sys
 
-from ..errors import InputError
-from .common import emit, format_table
+from pigfem.cli.common import emit, format_table
+from pigfem.core.errors import InputError
 
 __all__ = [
     "add_bench",
@@ -28,7 +28,7 @@ def add_verify(sub) -> None:
 
 
 def run_verify(args) -> int:
-    from ..verify import discover, get_case
+    from pigfem.verify.discovery import discover, get_case
 
     cases = [get_case(n) for n in args.cases] if args.cases else list(discover().values())
     runs = []
@@ -125,7 +125,7 @@ def add_report(sub) -> None:
 def run_report(args) -> int:
     from pathlib import Path
 
-    from ..report import render_all, run_cases, write_report
+    from pigfem.report.build import render_all, run_cases, write_report
 
     out = Path(args.out) if args.out else Path("reports") / args.level
     cache = None if args.no_cache else Path("reports") / ".cache"
@@ -137,7 +137,7 @@ def run_report(args) -> int:
     )
     bench = None
     if args.bench or (args.level == "full" and not args.cases):
-        from ..bench import run_benches
+        from pigfem.bench.registry import run_benches
 
         bench = run_benches(
             progress=None
@@ -171,7 +171,7 @@ def run_report(args) -> int:
 
 
 def add_render(sub) -> None:
-    from ..scenes import SCENES
+    from pigfem.report.scenes import SCENES
 
     p = sub.add_parser("render", help="off-screen PyVista render of a scene")
     p.add_argument("scene", choices=sorted(SCENES))
@@ -182,8 +182,8 @@ def add_render(sub) -> None:
 
 
 def run_render(args) -> int:
-    from ..render import can_render
-    from ..scenes import CACHE, render_scene
+    from pigfem.report.render import can_render
+    from pigfem.report.scenes import CACHE, render_scene
 
     ok, reason = can_render()
     if not ok:
@@ -199,7 +199,7 @@ def run_render(args) -> int:
 
 
 def add_bench(sub) -> None:
-    from ..bench import BENCHES
+    from pigfem.bench.registry import BENCHES
 
     p = sub.add_parser("bench", help="time each model beside its baseline (ratios)")
     p.add_argument(
@@ -214,7 +214,7 @@ def add_bench(sub) -> None:
 
 
 def run_bench(args) -> int:
-    from ..bench import run_benches
+    from pigfem.bench.registry import run_benches
 
     res = run_benches(
         args.models or None,

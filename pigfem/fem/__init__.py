@@ -1,3 +1,29 @@
-"""Finite element models on scikit-fem (imported lazily by the modules that need them)."""
+"""Finite element solid mechanics on scikit-fem: materials at quadrature points, forms,
+Newton and continuation, boundary conditions, rigid contact, fields, and the models built
+on them (the sealing disk in :mod:`pigfem.fem.disk`, the Hertz cylinder, the cantilever)."""
 
-__all__: list[str] = []
+from pigfem.core.lazy import lazy_exports
+
+__all__, __getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "BodyForce": "solid",
+        "Couple": "solid",
+        "Fix": "solid",
+        "PointLoad": "solid",
+        "Pressure": "solid",
+        "SolidProblem": "solid",
+        "SolidSolution": "solid",
+        "Traction": "solid",
+        "NewtonOptions": "newton",
+        "StepOptions": "newton",
+        "newton": "newton",
+        "continuation": "newton",
+        "model_for": "constitutive",
+        "RigidCylinder": "contact",
+        "RigidFlat": "contact",
+        "solve_contact": "contact",
+        "HertzFEM": "hertz",
+        "HertzPoint": "hertz",
+    },
+)

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
+from pigfem.core.errors import InputError
 
 __all__ = [
     "HenckyModel",
@@ -283,7 +283,7 @@ def _log_volumetric(F):
 
 
 def _inverted():
-    from ..errors import ConvergenceError
+    from pigfem.core.errors import ConvergenceError
 
     return ConvergenceError("an element inverted (J <= 0 at a quadrature point)")
 
@@ -458,7 +458,7 @@ class MooneyRivlinModel(Model):
 
 
 def model_for(material) -> Model:
-    """The constitutive model of a :mod:`pigfem.materials` object (or a :class:`Model`).
+    """The constitutive model of a :mod:`pigfem.core.materials` object (or a :class:`Model`).
 
     Parameters
     ----------

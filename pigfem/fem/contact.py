@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ConvergenceError, InputError
-from .forms import FacetForms
+from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.fem.forms import FacetForms
 
 __all__ = [
     "ContactState",
@@ -421,8 +421,8 @@ def solve_contact(
     ``tolerance`` :math:`\\max_a \\lambda^{k+1}_a`. The rate improves with the penalty (a
     soft one, 0.1 E*/h, needs more than ``MAX_UZAWA`` outer iterations).
     """
-    from .newton import DEFAULT_OPTIONS, DEFAULT_STEPS, newton
-    from .solid import SolidSolution
+    from pigfem.fem.newton import DEFAULT_OPTIONS, DEFAULT_STEPS, newton
+    from pigfem.fem.solid import SolidSolution
 
     options = options or DEFAULT_OPTIONS
     steps = steps or DEFAULT_STEPS

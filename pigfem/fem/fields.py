@@ -16,7 +16,7 @@ def cauchy_stress(problem, x) -> np.ndarray:
     :math:`\\sigma = J^{-1} P F^T`; for the small-strain model ``P`` is already the (linear)
     stress and is only symmetrized. The mixed form adds its pressure field ``p dg/dF``.
     """
-    from .constitutive import det3
+    from pigfem.fem.constitutive import det3
 
     F = problem.forms.deformation_gradient(x)
     model = problem.model

@@ -1,7 +1,7 @@
 """Total-Lagrangian kinematics and the residual/tangent of the solid, element by element.
 
 Axisymmetric (coordinate 0 = r, 1 = z, hoop stretch ``1 + u_r / r``, per-radian weight ``r``,
-see :mod:`pigfem.axisym`) and plane strain share one representation: the deformation gradient
+see :mod:`pigfem.core.axisym`) and plane strain share one representation: the deformation gradient
 has five active components ``F_rr, F_rz, F_zr, F_zz, F_tt`` (``F_tt`` is the hoop stretch, or
 1 in plane strain). Element vectors and matrices are built with ``numpy.einsum`` over all
 elements and quadrature points at once from the virtual deformation gradients of the local
@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import sparse
 
-from .. import axisym
-from ..errors import ConvergenceError, InputError
+from pigfem.core import axisym
+from pigfem.core.errors import ConvergenceError, InputError
 
 __all__ = [
     "ACTIVE",

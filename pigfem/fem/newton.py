@@ -5,7 +5,7 @@ The solver knows nothing about finite elements: a nonlinear system is a callable
 dimensionless residual norm (the caller scales it). Paths in a parameter (load factor, or a
 prescribed displacement with the load factor as extra unknown) are followed by
 :func:`continuation`, which halves the step on failure and raises
-:class:`~pigfem.errors.ConvergenceError` naming the last converged parameter value.
+:class:`~pigfem.core.errors.ConvergenceError` naming the last converged parameter value.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import numpy as np
 from scipy import sparse
 from scipy.sparse import linalg as spla
 
-from ..errors import ConvergenceError, InputError
+from pigfem.core.errors import ConvergenceError, InputError
 
 __all__ = [
     "DEFAULT_OPTIONS",

@@ -18,10 +18,10 @@ from typing import Any
 import numpy as np
 from scipy import sparse
 
-from ..errors import InputError
-from .constitutive import model_for
-from .forms import FacetForms, SolidForms, _check_kinematics, l2_error, scatter_vector
-from .newton import (
+from pigfem.core.errors import InputError
+from pigfem.fem.constitutive import model_for
+from pigfem.fem.forms import FacetForms, SolidForms, _check_kinematics, l2_error, scatter_vector
+from pigfem.fem.newton import (
     DEFAULT_OPTIONS,
     DEFAULT_STEPS,
     NewtonOptions,
@@ -148,7 +148,7 @@ class SolidProblem:
     ----------
     mesh : skfem.MeshTri
         Order-1 mesh in the meridian/cross-section plane [m], boundaries named.
-    material : pigfem.materials object or pigfem.fem.constitutive.Model
+    material : pigfem.core.materials object or pigfem.fem.constitutive.Model
         Material [Pa].
     kinematics : {"axisymmetric", "plane_strain"}
         Kinematic assumption.

@@ -1,0 +1,98 @@
+"""Speed of the solid core: one Newton iteration of a disk-sized Mooney-Rivlin problem.
+
+The problem is a sealing-disk-like annulus (r from 25 to 125 mm, thickness 15 mm) in
+axisymmetry, Mooney-Rivlin with ``nu = 0.45``, P2 on an order-1 triangle mesh with about
+10,000 displacement DOFs, clamped on the bore and pushed radially inwards at the rim through
+a rigid coupling. Reported: the time of the assembly (internal forces, tangent, constraint
+reduction) and of the sparse LU solve within one iteration, their ratio, the Newton
+residual history of the second half of the load path (quadratic convergence), and the
+peak Python memory.
+"""
+
+from __future__ import annotations
+
+import time
+import tracemalloc
+
+import numpy as np
+
+__all__ = ["bench", "disk_like_problem"]
+
+#: timing repetitions (the minimum is reported)
+REPEAT = 3
+
+
+def disk_like_problem(nr: int = 100, nz: int = 12):
+    """The benchmark problem on ``nr x nz`` cells (two triangles each).
+
+    Parameters
+    ----------
+    nr, nz : int
+        Cells in r and z; the defaults give 10,050 displacement DOFs.
+
+    Returns
+    -------
+    SolidProblem
+    """
+    from skfem import MeshTri
+
+    from pigfem.core.materials import MooneyRivlin
+    from pigfem.fem.solid import Couple, Fix, SolidProblem
+
+    mesh = MeshTri.init_tensor(np.linspace(0.025, 0.125, nr + 1), np.linspace(0, 0.015, nz + 1))
+    mesh = mesh.with_defaults()
+    conds = [
+        Fix("r", boundary="left"),
+        Fix("z", boundary="left"),
+        Couple("rim", "right", "r"),
+        Fix("r", -0.004, coupling="rim", ramp=True),
+    ]
+    mat = MooneyRivlin.from_small_strain(12.25e6, 0.45, 0.25)
+    return SolidProblem(mesh, mat, kinematics="axisymmetric", conditions=conds)
+
+
+def bench() -> dict:
+    """Time one Newton iteration (assembly vs solve) and a full solve; peak memory.
+
+    Returns
+    -------
+    dict
+        ``dofs``, ``assembly_s``, ``solve_s``, ``iteration_s``, ``assembly_fraction``
+        (assembly / iteration), ``newton_residuals`` (dimensionless norms, second half of
+        the load path), ``fcirc_n_per_rad`` (rim reaction [N/rad]), ``peak_memory_mib``
+        (tracemalloc peak of that second half; the timings are taken before tracing).
+    """
+    from pigfem.fem.newton import NewtonOptions, sparse_solve
+
+    prob = disk_like_problem()
+    half = prob.solve(0.5)
+    # one iteration (assembly + solve) at a deformed, converged state
+    q = prob.reduce(half.x)
+    fun = prob.system(0.5)
+    assembly = solve = np.inf
+    for _ in range(REPEAT):  # best of REPEAT: the machine is shared
+        t0 = time.perf_counter()
+        r, J, _ = fun(q)
+        t1 = time.perf_counter()
+        dq = sparse_solve(J, r)
+        t2 = time.perf_counter()
+        assembly, solve = min(assembly, t1 - t0), min(solve, t2 - t1)
+    tracemalloc.start()
+    log = []
+    opts = NewtonOptions(callback=lambda info: log.append(info["rnorm"]))
+    sol = prob.solve(1.0, start=half, options=opts)
+    fcirc = prob.reaction(sol, coupling="rim", component="r")
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    return {
+        "dofs": int(prob.forms.nu),
+        "assembly_s": assembly,
+        "solve_s": solve,
+        "iteration_s": assembly + solve,
+        "assembly_fraction": assembly / (assembly + solve),
+        "correction_norm": float(np.linalg.norm(dq)),
+        "newton_residuals": [float(v) for v in log],
+        "newton_iterations": sol.iterations,
+        "fcirc_n_per_rad": fcirc,
+        "peak_memory_mib": peak / 2**20,
+    }

@@ -1,0 +1,222 @@
+"""The clamped sealing disk under a pure rim moment (the thesis's moment-only check, Ch. 3.2.2).
+
+The disk of :class:`pigfem.fem.disk.tip.DiskModel` (faces between ``ri`` and ``rp`` fixed axially
+only) carries on its rim face a radial traction linear in ``z``, ``t_r = q z / (t/2)``: zero
+net force, a bending couple that puts the front (+z) face in tension, so the rim bends back
+toward -z as under the wall load, without the radial compression the wall adds. The traction
+is dead (fixed direction, per reference area), so its couple on the deformed rim is evaluated
+from the deformed positions of the loaded nodes: that is the moment the disk resists.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from pigfem.core.axisym import R, Z
+from pigfem.core.disk import SealingDisk
+from pigfem.core.errors import InputError
+
+__all__ = ["MomentModel", "MomentPoint", "MomentSweep"]
+
+#: the unit pattern must have zero net radial force to this fraction of its absolute sum
+#: (P2 quadrature of an odd linear function: round-off)
+_NET_FORCE_RTOL = 1e-10
+
+
+@dataclass(frozen=True)
+class MomentPoint:
+    """One converged pure-moment state (per radian of circumference).
+
+    ``moment_ref`` [N m/rad] is the couple of the traction on the undeformed rim (the load
+    factor times the unit couple), ``moment`` the couple on the deformed rim (what the disk
+    carries); ``beta`` [rad] the rim face rotation (positive bending back), ``beta_tangent``
+    the end slope of the deformed mid-surface, ``rim_dr`` / ``rim_dz`` [m] the inward and
+    axial displacement of the rim face centre.
+    """
+
+    moment_ref: float
+    moment: float
+    beta: float
+    beta_tangent: float
+    rim_dr: float
+    rim_dz: float
+    newton_iterations: int
+
+    def row(self) -> dict:
+        return {k: (v if isinstance(v, int) else float(v)) for k, v in self.__dict__.items()}
+
+
+@dataclass(frozen=True)
+class MomentSweep:
+    """Pure-moment states at increasing load (with the full DOF vectors)."""
+
+    points: tuple[MomentPoint, ...]
+    dofs: int
+    runtime_s: float
+    states: tuple[np.ndarray, ...] = ()
+
+    def column(self, name: str) -> np.ndarray:
+        return np.array([getattr(p, name) for p in self.points], dtype=float)
+
+
+class MomentModel:
+    """The clamped disk loaded by a pure couple on its rim face (P2, Taylor-Hood for nu > 0.45).
+
+    Parameters
+    ----------
+    disk : SealingDisk
+        Geometry.
+    material : pigfem.core.materials object
+        Disk material [Pa].
+    size : float, optional
+        Element size [m] (default ``t / 3``, as :class:`~pigfem.fem.disk.tip.DiskModel`).
+    refine : int
+        Refinement levels at the rim and spacer edge.
+    formulation : {"displacement", "mixed"}, optional
+        Default: mixed u/p when ``nu > 0.45``.
+
+    Notes
+    -----
+    Unit pattern (load factor 1): :math:`t_r = z / (t/2)` [Pa] on the rim ``r = r_s``; per
+    radian its couple is
+
+    .. math:: M_1 = r_s \\int_{-t/2}^{t/2} \\frac{2 z}{t} z \\, dz = \\frac{r_s t^2}{6}
+
+    and on the deformed rim :math:`M = \\lambda \\sum_i f_{1,r,i} (Z_i + u_{z,i})`, exact for
+    the P2 interpolation of the face because the traction has no net force.
+    """
+
+    def __init__(
+        self,
+        disk: SealingDisk,
+        material,
+        *,
+        size: float | None = None,
+        refine: int = 2,
+        formulation: str | None = None,
+    ):
+        from pigfem.fem.solid import Fix, SolidProblem, Traction
+        from pigfem.mesh.geometry import disk_mesh
+
+        if not isinstance(disk, SealingDisk):
+            raise InputError("disk must be a SealingDisk")
+        self.disk, self.material = disk, material
+        self.size = float(size) if size is not None else disk.t / 3.0
+        mesh = disk_mesh(disk, size=self.size, refine=refine).mesh
+        if formulation is None:
+            mu_s, k = material.shear_modulus, material.bulk_modulus
+            nu = 0.5 if not np.isfinite(k) else (3 * k - 2 * mu_s) / (2 * (3 * k + mu_s))
+            formulation = "mixed" if nu > 0.45 + 1e-12 else "displacement"
+        half = 0.5 * disk.t
+
+        def traction(x):
+            return np.stack([x[Z] / half, 0.0 * x[Z]])
+
+        self.problem = SolidProblem(
+            mesh,
+            material,
+            kinematics="axisymmetric",
+            formulation=formulation,
+            order=2,
+            conditions=[
+                Fix("z", 0.0, boundary="clamp_front"),
+                Fix("z", 0.0, boundary="clamp_back"),
+                Traction("rim", traction),
+            ],
+        )
+        p = self.problem
+        f1, _ = p.external(np.zeros(p.ndofs), 1.0, tangent=False)
+        split = p.ubasis.split_indices()
+        self._split = split
+        fr = f1[split[0]]
+        self._loaded = np.flatnonzero(fr)
+        self._f_r = fr[self._loaded]
+        zr = p.ubasis.doflocs[Z][split[0]]
+        self._z_loaded = zr[self._loaded]
+        self.net_force = float(self._f_r.sum())
+        self.unit_moment = float(self._f_r @ self._z_loaded)
+        if abs(self.net_force) > _NET_FORCE_RTOL * np.abs(self._f_r).sum():
+            raise InputError("rim moment pattern has a net force: check the rim boundary")
+        self._scalar = p.ubasis.with_element(_scalar_element())
+        pts = np.array([[disk.rs] * 3, [-half, 0.0, half]])
+        self._probe = self._scalar.probes(pts)
+
+    @property
+    def dofs(self) -> int:
+        return int(self.problem.ndofs)
+
+    def midsurface(self, x, n: int = 41) -> np.ndarray:
+        """Deformed mid-surface (z = 0 in the reference) from rp to rs, shape (2, n) [m]."""
+        d = self.disk
+        pts = np.vstack([np.linspace(d.rp, d.rs, n), np.zeros(n)])
+        probe = self._scalar.probes(pts)
+        return pts + np.vstack([probe @ x[self._split[0]], probe @ x[self._split[1]]])
+
+    def rim_probe(self, x):
+        """Displacements (u_r, u_z) [m] at the back corner, rim centre and front corner."""
+        return self._probe @ x[self._split[0]], self._probe @ x[self._split[1]]
+
+    def moment(self, x, load_factor: float) -> float:
+        """Couple of the applied traction on the deformed rim [N m/rad]."""
+        uz = x[self._split[1]][self._loaded]
+        return float(load_factor * (self._f_r @ (self._z_loaded + uz)))
+
+    def _point(self, sol) -> MomentPoint:
+        d, x = self.disk, sol.x
+        ur, uz = self.rim_probe(x)
+        v_r, v_z = ur[2] - ur[0], d.t + uz[2] - uz[0]
+        mid = self.midsurface(x, 81)
+        tangent = mid[:, -1] - mid[:, -2]
+        return MomentPoint(
+            moment_ref=sol.load_factor * self.unit_moment,
+            moment=self.moment(x, sol.load_factor),
+            beta=float(np.arctan2(v_r, v_z)),
+            beta_tangent=float(np.arctan2(-tangent[Z], tangent[R])),
+            rim_dr=-float(ur[1]),
+            rim_dz=float(uz[1]),
+            newton_iterations=sol.iterations,
+        )
+
+    def solve(self, moments_ref, *, keep_states: bool = False, options=None) -> MomentSweep:
+        """Load control through increasing reference couples.
+
+        Parameters
+        ----------
+        moments_ref : sequence of float
+            Couples of the traction on the undeformed rim [N m/rad], > 0, increasing.
+        keep_states : bool
+            Keep the full DOF vector of every point.
+        options : pigfem.fem.newton.NewtonOptions, optional
+            Newton settings.
+
+        Raises
+        ------
+        InputError
+            Bad load list.
+        ConvergenceError
+            With the last converged load factor.
+        """
+        from pigfem.fem.newton import DEFAULT_OPTIONS
+
+        m = np.asarray(moments_ref, dtype=float)
+        if m.ndim != 1 or m.size == 0 or np.any(~np.isfinite(m)):
+            raise InputError("moments must be a non-empty list of finite numbers")
+        if np.any(m <= 0) or np.any(np.diff(m) <= 0):
+            raise InputError("moments must be > 0 and strictly increasing")
+        t0 = time.perf_counter()
+        sol, points, states = None, [], []
+        for target in m / self.unit_moment:
+            sol = self.problem.solve(float(target), start=sol, options=options or DEFAULT_OPTIONS)
+            points.append(self._point(sol))
+            if keep_states:
+                states.append(sol.x.copy())
+        return MomentSweep(tuple(points), self.dofs, time.perf_counter() - t0, tuple(states))
+
+
+def _scalar_element():
+    from skfem import ElementTriP2
+
+    return ElementTriP2()

@@ -1,0 +1,178 @@
+"""The sealing disk pressed into a rigid pipe wall with Coulomb friction (axisymmetric).
+
+Instead of the thesis's point load at the rim, the pipe wall is a rigid cylinder
+(:class:`~pigfem.fem.contact.RigidCylinder`) whose radius is stepped from ``rs`` down to the
+pipe radius of each oversize, so the oversize is imposed exactly. The disk is clamped
+axially between ``ri`` and ``rp`` on both faces (as in :class:`~pigfem.fem.disk.tip.DiskModel`).
+The pig travels in +z, so the disk slides forward along the wall and full-slip friction
+``mu p`` acts backward (-z) on it. Without friction (``mu = 0``) nothing is eccentric: the
+pipe compresses the flat rim uniformly (hoop compression, the disk stays flat) until that
+state buckles, and the path then jumps to a bent state. ``Fcirc`` is the integrated
+contact pressure per radian, ``Fwall = Fcirc / r`` with ``r`` the pipe radius.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from pigfem.core.disk import SealingDisk
+from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.fem.disk.tip import DiskFEM, DiskPoint, DiskSweep
+
+__all__ = ["PipeContact", "PipeContactModel"]
+
+#: the faces that may touch the wall: the rim, its chamfer and the front face (when the
+#: rim rotates far, the front face turns towards the wall)
+CONTACT_GROUPS = ("rim", "chamfer", "face_front")
+
+
+@dataclass(frozen=True)
+class PipeContact:
+    """Load record: the disk pushed into a rigid pipe, Coulomb friction ``mu`` [-]."""
+
+    mu: float = 0.3
+
+    def __post_init__(self):
+        if not np.isfinite(self.mu) or self.mu < 0:
+            raise InputError(f"mu must be finite and >= 0, got {self.mu}")
+
+
+class PipeContactModel(DiskFEM):
+    """The disk FEM with the pipe wall as a rigid obstacle.
+
+    Parameters
+    ----------
+    disk : SealingDisk
+        Geometry (the chamfer is meshed when > 0).
+    material : pigfem.core.materials object
+        Disk material (``Hencky`` or ``MooneyRivlin`` for large rotations).
+    load : PipeContact
+        Friction coefficient.
+    size : float, optional
+        Element size [m] (default ``t / 3``), refined by ``refine`` levels at the rim and
+        the spacer edge.
+    refine : int
+        Refinement levels of the gmsh size field.
+    formulation : {"displacement", "mixed"}, optional
+        Default: mixed u/p when ``nu > 0.45``, else displacement (as DiskModel).
+    penalty : float, optional
+        Contact penalty [Pa/m] (default of :class:`~pigfem.fem.contact.RigidContact`).
+    Notes
+    -----
+    Per radian: :math:`F_{circ} = \\sum_a p_a W_a` with the lumped weights
+    :math:`W_a = \\int N_a r\\, dS`, :math:`F_{wall} = F_{circ} / r_{pipe}`,
+    :math:`F_{friction} = \\mu F_{wall}`, :math:`F_{axial} = 2 \\pi \\mu F_{circ}`
+    (THESIS.md section 0, thesis Eq. 3.1-3.4).
+    """
+
+    def __init__(
+        self,
+        disk: SealingDisk,
+        material,
+        load: PipeContact = PipeContact(),
+        *,
+        size: float | None = None,
+        refine: int = 2,
+        formulation: str | None = None,
+        penalty: float | None = None,
+    ):
+        from pigfem.fem.contact import RigidContact, RigidCylinder
+
+        if not isinstance(load, PipeContact):
+            raise InputError("load must be a PipeContact")
+        self.load = load
+        self._build(disk, material, size, refine, formulation)
+        mesh = self.mesh_result.mesh
+        facets = np.concatenate(
+            [mesh.boundaries[g] for g in CONTACT_GROUPS if g in mesh.boundaries]
+        )
+        self.contact = RigidContact(
+            self.problem,
+            facets,
+            RigidCylinder(disk.rs),
+            mu=load.mu,
+            slip=(0.0, -1.0),
+            penalty=penalty,
+        )
+
+    def contact_state(self, x, pipe_radius: float):
+        """:class:`~pigfem.fem.contact.ContactState` at a pipe radius [m] (z along the wall)."""
+        from pigfem.fem.contact import RigidCylinder
+
+        self.contact.obstacle = RigidCylinder(float(pipe_radius))
+        return self.contact.state(x, 1.0)
+
+    def _point(self, x, r_pipe, steps, iterations) -> DiskPoint:
+        st = self.contact_state(x, r_pipe)
+        tracked = st.penetration <= 1e-3 * self.contact.h
+        return self.make_point(x, st.normal_force, r_pipe, tracked, iterations, steps)
+
+    def sweep(
+        self,
+        oversizes_pct,
+        *,
+        keep_states: bool = False,
+        partial: bool = False,
+        options=None,
+        progress=None,
+    ) -> DiskSweep:
+        """Fcirc and rim kinematics at increasing oversizes [%] (pipe radius stepped down).
+
+        Parameters
+        ----------
+        oversizes_pct : sequence of float
+            Strictly increasing oversizes [%], > 0.
+        keep_states : bool
+            Keep the full DOF vector of every point.
+        partial : bool
+            Return the points converged so far (``failure`` set) instead of raising.
+        options : pigfem.fem.newton.NewtonOptions, optional
+            Newton settings.
+        progress : callable, optional
+            Called as ``progress(i, point)`` after each point.
+
+        Raises
+        ------
+        ConvergenceError
+            Naming the last converged oversize [%].
+        """
+        from pigfem.fem.contact import RigidCylinder, solve_contact
+        from pigfem.fem.newton import StepOptions
+        from pigfem.fem.solid import SolidSolution
+
+        targets, radii = self._targets(oversizes_pct)
+        t0 = time.perf_counter()
+        self.contact.multiplier = np.zeros_like(self.contact.multiplier)
+        x = np.zeros(self.problem.ndofs)
+        r_old, done, points, states = self.disk.rs, 0.0, [], []
+        steps = StepOptions(initial=0.5, maximum=1.0, minimum=1.0 / 1024.0)
+        for target, r_pipe in zip(targets, radii, strict=True):
+            self.contact.obstacle = RigidCylinder(float(r_pipe), start=float(r_old))
+            start = SolidSolution(x, 0.0, None) if points else None
+            try:
+                sol, _ = solve_contact(
+                    self.problem, [self.contact], 1.0, start=start, options=options, steps=steps
+                )
+            except ConvergenceError as exc:
+                err = ConvergenceError(
+                    f"pipe contact sweep failed on the way to {target:g} % oversize "
+                    f"(pipe radius {r_pipe:.6g} m): {exc.reason}",
+                    last_converged=done,
+                    history=exc.history,
+                )
+                if not partial:
+                    raise err from None
+                return DiskSweep(
+                    tuple(points), self.dofs, time.perf_counter() - t0, tuple(states), str(err)
+                )
+            x, r_old, done = sol.x, float(r_pipe), float(target)
+            pt = self._point(x, r_pipe, len(sol.path.steps), sol.iterations)
+            points.append(pt)
+            if keep_states:
+                states.append(x.copy())
+            if progress is not None:
+                progress(len(points) - 1, pt)
+        return DiskSweep(tuple(points), self.dofs, time.perf_counter() - t0, tuple(states))

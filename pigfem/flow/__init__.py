@@ -1,0 +1,26 @@
+"""Flow past the pig: bypass pressure drop (thesis Ch. 8), bypass pig speed (Eq. 2.7) and
+the force balance of a pig (Eq. 2.8)."""
+
+from pigfem.core.lazy import lazy_exports
+
+__all__, __getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "TABLE_8_1": "pressure_drop",
+        "WATER": "pressure_drop",
+        "BypassDrop": "pressure_drop",
+        "BypassGeometry": "pressure_drop",
+        "Fluid": "pressure_drop",
+        "bypass_cd": "pressure_drop",
+        "bypass_dp": "pressure_drop",
+        "bypass_pressure_drop": "pressure_drop",
+        "churchill_darcy": "pressure_drop",
+        "churchill_fanning": "pressure_drop",
+        "contraction_idelchik": "pressure_drop",
+        "deflector_disk_loss": "pressure_drop",
+        "expansion_borda_carnot": "pressure_drop",
+        "reynolds_number": "pressure_drop",
+        "BypassState": "pig_speed",
+        "bypass_pig_velocity": "pig_speed",
+    },
+)

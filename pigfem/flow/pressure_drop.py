@@ -1,0 +1,457 @@
+"""Pressure drop over a bypass pig (THESIS.md section 8, thesis Ch. 8).
+
+The bypass of a pig is a short bore of diameter ``d`` and length ``L`` through a pig in a
+pipe (flow tube) of diameter ``D``; a disk bypass pig has a deflector disk of diameter
+``dplate`` at a distance ``wplate`` in front of the bore. The pressure drop is
+``dP = 1/2 rho Cd u**2`` with ``u`` the bulk velocity *in the bypass* (Eq. 8.6) and ``Cd``
+Idelchik's sum of losses (Eqs. 8.4-8.5) with Churchill's friction factor (Eqs. 8.1-8.3).
+
+Fanning or Darcy: the thesis's Eq. 8.1 has the leading factor 2, which makes it the
+*Fanning* factor (laminar limit ``16/Re``); Churchill's Darcy factor has the factor 8 (laminar
+``64/Re``). The thesis's friction term ``4 f L/d`` is then the Darcy-Weisbach loss
+``f_D L/d``, consistent. :func:`churchill_fanning` and :func:`churchill_darcy` give both; the
+``fluids`` package's ``Churchill_1977`` returns the Darcy factor and is the cross-check.
+
+What ``fluids`` covers is used from it in the cross-checks (Churchill, the Borda-Carnot
+expansion ``diffuser_sharp``, ``K_from_f``); written here by hand is only what it lacks:
+Idelchik's sharp-contraction entry ``0.5 (1 - A1/A0)**0.75`` and the deflector-disk term.
+
+A bypass pig moving at ``upig`` in a flow ``umix`` sees the relative flow through its
+bypass; :func:`bypass_pig_velocity` solves Eq. 2.7 for the speed at which that flow builds
+the driving pressure, or reports the pig stuck.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from pigfem.core.errors import InputError
+
+__all__ = [
+    "TABLE_8_1",
+    "WATER",
+    "BypassDrop",
+    "BypassGeometry",
+    "Fluid",
+    "bypass_cd",
+    "bypass_dp",
+    "bypass_pressure_drop",
+    "churchill_darcy",
+    "churchill_fanning",
+    "contraction_idelchik",
+    "deflector_disk_loss",
+    "expansion_borda_carnot",
+    "reynolds_number",
+]
+
+#: the two bypass kinds of thesis Ch. 8
+KINDS = ("plain", "disk")
+#: which diameter divides L in the friction term: "bypass" (d, the bore's own; default) or
+#: "pipe" (D, as Eq. 8.4 is printed in the thesis)
+FRICTION_BASES = ("bypass", "pipe")
+
+
+def _area_ratio(area_ratio):
+    a = np.asarray(area_ratio, dtype=float)
+    if np.any(~np.isfinite(a)) or np.any(a < 0.0) or np.any(a > 1.0):
+        raise InputError(f"area ratio A1/A0 must lie in [0, 1], got {area_ratio}")
+    return float(a) if a.ndim == 0 else a
+
+
+def _check_positive(name: str, value) -> None:
+    if value is None or not (math.isfinite(value) and value > 0.0):
+        raise InputError(f"{name} must be finite and > 0, got {value}")
+
+
+@dataclass(frozen=True)
+class Fluid:
+    """A Newtonian fluid.
+
+    Parameters
+    ----------
+    rho : float
+        Density [kg/m^3].
+    viscosity : float
+        Dynamic viscosity [Pa s] (called ``mu`` in the thesis's Ch. 8; ``mu`` is the friction
+        coefficient in pigfem).
+    """
+
+    rho: float
+    viscosity: float
+
+    def __post_init__(self) -> None:
+        _check_positive("rho", self.rho)
+        _check_positive("viscosity", self.viscosity)
+
+
+@dataclass(frozen=True)
+class BypassGeometry:
+    """Geometry of a bypass pig (thesis Fig. 8.1, Table 8.1).
+
+    Parameters
+    ----------
+    D : float
+        Pipe (flow tube) inner diameter [m].
+    d : float
+        Bypass bore diameter [m], ``0 <= d <= D``; ``d = 0`` is a closed bypass.
+    L : float
+        Bypass length [m].
+    roughness : float
+        Absolute wall roughness of the bore [m].
+    dplate : float or None
+        Deflector disk diameter [m] (disk bypass pig only).
+    wplate : float or None
+        Distance of the deflector disk from the bore exit [m] (disk bypass pig only).
+    """
+
+    D: float
+    d: float
+    L: float
+    roughness: float = 0.0
+    dplate: float | None = None
+    wplate: float | None = None
+
+    def __post_init__(self) -> None:
+        _check_positive("pipe diameter D", self.D)
+        _check_positive("bypass length L", self.L)
+        if not (math.isfinite(self.d) and 0.0 <= self.d <= self.D):
+            raise InputError(f"bypass diameter d must lie in [0, D = {self.D}] m, got {self.d}")
+        if not (math.isfinite(self.roughness) and self.roughness >= 0.0):
+            raise InputError(f"roughness must be >= 0 m, got {self.roughness}")
+        if (self.dplate is None) != (self.wplate is None):
+            raise InputError("give both dplate and wplate for a disk bypass, or neither")
+        if self.dplate is not None:
+            _check_positive("deflector disk diameter dplate", self.dplate)
+            _check_positive("deflector disk distance wplate", self.wplate)
+
+    @property
+    def area_ratio(self) -> float:
+        """Bypass over pipe area ``A1/A0 = (d/D)**2`` [-]."""
+        return (self.d / self.D) ** 2
+
+    @property
+    def has_disk(self) -> bool:
+        """True for a disk bypass pig."""
+        return self.dplate is not None
+
+
+#: thesis Table 8.1 (disk bypass model pig in the flow loop; roughness from Ch. 8.2)
+TABLE_8_1 = BypassGeometry(
+    D=0.095, d=0.032, L=0.1752, roughness=1e-6, dplate=0.0356, wplate=0.0112
+)
+#: water as in thesis Ch. 8.3
+WATER = Fluid(rho=998.0, viscosity=1e-3)
+
+
+@dataclass(frozen=True)
+class BypassDrop:
+    """Pressure drop over a bypass at given Reynolds numbers (arrays of one shape).
+
+    Attributes
+    ----------
+    kind : str
+        ``"plain"`` or ``"disk"``.
+    re : ndarray
+        Reynolds number on the bypass diameter and bypass velocity [-].
+    velocity : ndarray
+        Bulk velocity in the bypass [m/s].
+    fanning, darcy : ndarray
+        Churchill friction factors, ``darcy = 4 fanning`` [-].
+    cd : ndarray
+        Loss coefficient on the bypass velocity [-].
+    dp : ndarray
+        Pressure drop [Pa].
+    """
+
+    kind: str
+    re: np.ndarray
+    velocity: np.ndarray
+    fanning: np.ndarray
+    darcy: np.ndarray
+    cd: np.ndarray
+    dp: np.ndarray
+
+
+def reynolds_number(velocity, diameter: float, fluid: Fluid):
+    """Reynolds number ``Re = rho u d / eta`` [-].
+
+    Parameters
+    ----------
+    velocity : float or array_like
+        Bulk velocity [m/s].
+    diameter : float
+        Bore diameter [m].
+    fluid : Fluid
+        Density [kg/m^3] and viscosity [Pa s].
+    """
+    return fluid.rho * np.asarray(velocity, dtype=float) * diameter / fluid.viscosity
+
+
+def churchill_fanning(re, rel_roughness):
+    """Churchill's Fanning friction factor, all flow regimes.
+
+    Parameters
+    ----------
+    re : float or array_like
+        Reynolds number (> 0) [-].
+    rel_roughness : float or array_like
+        Relative roughness ``eps/d`` (>= 0) [-].
+
+    Returns
+    -------
+    float or ndarray
+        Fanning friction factor (laminar limit ``16/Re``) [-].
+
+    Notes
+    -----
+    Thesis Eqs. 8.1-8.3 (Churchill, Chem. Eng. 84 (1977) 91):
+
+    .. math::
+        f = 2\\left[\\left(\\frac{8}{Re}\\right)^{12} + (A + B)^{-3/2}\\right]^{1/12},\\quad
+        A = \\left[2.457 \\ln\\frac{1}{(7/Re)^{0.9} + 0.27\\,\\varepsilon/d}\\right]^{16},\\quad
+        B = \\left(\\frac{37530}{Re}\\right)^{16}
+
+    Evaluated in logarithms (``logaddexp``) so that neither ``(8/Re)**12`` at tiny ``Re``
+    nor ``B`` overflows; the result is the same expression to round-off.
+    """
+    re = np.asarray(re, dtype=float)
+    eps = np.asarray(rel_roughness, dtype=float)
+    if np.any(~np.isfinite(re)) or np.any(re <= 0.0):
+        raise InputError("Reynolds number must be finite and > 0")
+    if np.any(~np.isfinite(eps)) or np.any(eps < 0.0):
+        raise InputError("relative roughness must be finite and >= 0")
+    ln_arg = np.abs(np.log((7.0 / re) ** 0.9 + 0.27 * eps))
+    with np.errstate(divide="ignore"):  # ln_arg = 0 gives log A = -inf, handled by logaddexp
+        log_a = 16.0 * np.log(2.457 * ln_arg)
+    log_b = 16.0 * np.log(37530.0 / re)
+    log_sum = np.logaddexp(12.0 * np.log(8.0 / re), -1.5 * np.logaddexp(log_a, log_b))
+    f = 2.0 * np.exp(log_sum / 12.0)
+    return float(f) if f.ndim == 0 else f
+
+
+def churchill_darcy(re, rel_roughness):
+    """Churchill's Darcy friction factor ``4 f_Fanning`` (laminar ``64/Re``) [-].
+
+    Parameters
+    ----------
+    re : float or array_like
+        Reynolds number (> 0) [-].
+    rel_roughness : float or array_like
+        Relative roughness ``eps/d`` [-].
+
+    Notes
+    -----
+    .. math:: f_D = 4 f_F  \\quad \\text{(thesis Eq. 8.1 gives } f_F\\text{)}
+    """
+    return 4.0 * churchill_fanning(re, rel_roughness)
+
+
+def contraction_idelchik(area_ratio):
+    """Idelchik's loss of the sharp entry from the pipe into the bypass [-].
+
+    Parameters
+    ----------
+    area_ratio : float or array_like
+        ``A1/A0`` in [0, 1] [-].
+
+    Notes
+    -----
+    First term of thesis Eqs. 8.4-8.5 (Idelchik, sharp-edged sudden contraction, turbulent),
+    on the bypass velocity; it tends to the sharp-entrance value 0.5 as ``A1/A0 -> 0``:
+
+    .. math:: \\zeta_c = 0.5\\,(1 - A_1/A_0)^{0.75}
+    """
+    a = _area_ratio(area_ratio)
+    return 0.5 * (1.0 - a) ** 0.75
+
+
+def expansion_borda_carnot(area_ratio):
+    """Borda-Carnot loss of the sudden expansion from the bypass into the pipe [-].
+
+    Parameters
+    ----------
+    area_ratio : float or array_like
+        ``A1/A0`` in [0, 1] [-].
+
+    Notes
+    -----
+    Last term of thesis Eq. 8.4, on the bypass velocity:
+
+    .. math:: \\zeta_e = (1 - A_1/A_0)^2
+    """
+    a = _area_ratio(area_ratio)
+    return (1.0 - a) ** 2
+
+
+def deflector_disk_loss(d: float, dplate: float, wplate: float) -> float:
+    """Loss of the deflector disk in front of the bypass exit [-].
+
+    Parameters
+    ----------
+    d : float
+        Bypass diameter [m].
+    dplate : float
+        Deflector disk diameter [m].
+    wplate : float
+        Gap between bore exit and disk [m].
+
+    Notes
+    -----
+    Last two terms of thesis Eq. 8.5 (Idelchik [52] in the thesis):
+
+    .. math:: \\zeta_d = \\frac{2 d_{plate}}{d} + 0.155\\frac{d^2}{w_{plate}^2} - 1.85
+
+    which is identically ``0.55 + 4 (b/d - 0.1) + 0.155 / (w/d)**2`` with the disk overlap
+    ``b = (dplate - d)/2``, the form of Idelchik's disk-valve resistance. The thesis does not
+    give a range of validity; Table 8.1 has ``b/d = 0.056``, ``w/d = 0.35``. It replaces the
+    expansion term (the jet turns at the disk instead of expanding straight on).
+    """
+    _check_positive("bypass diameter d", d)
+    _check_positive("deflector disk diameter dplate", dplate)
+    _check_positive("deflector disk distance wplate", wplate)
+    return 2.0 * dplate / d + 0.155 * d**2 / wplate**2 - 1.85
+
+
+def bypass_cd(geometry: BypassGeometry, re, *, kind: str = "plain", friction_on: str = "bypass"):
+    """Idelchik's loss coefficient of a bypass on the bypass velocity [-].
+
+    Parameters
+    ----------
+    geometry : BypassGeometry
+        Pipe and bypass dimensions [m].
+    re : float or array_like
+        Reynolds number on the bypass diameter and bypass velocity [-].
+    kind : {"plain", "disk"}
+        Standard bypass pig (Eq. 8.4) or disk bypass pig (Eq. 8.5).
+    friction_on : {"bypass", "pipe"}
+        Diameter under ``L`` in the friction term: the bore's ``d`` (default, as Eq. 8.5 and
+        the Reynolds number) or the pipe's ``D`` (Eq. 8.4 as printed).
+
+    Returns
+    -------
+    float or ndarray
+        ``Cd`` [-].
+
+    Notes
+    -----
+    Thesis Eqs. 8.4-8.5 with the Fanning ``f`` of Eq. 8.1 and ``a = A1/A0``:
+
+    .. math::
+        C_d = 0.5(1 - a)^{0.75} + 4 f \\frac{L}{d} + (1 - a)^2 \\quad\\text{(plain)}
+
+    .. math::
+        C_d = 0.5(1 - a)^{0.75} + 4 f \\frac{L}{d} + \\frac{2 d_{plate}}{d}
+        + 0.155\\frac{d^2}{w_{plate}^2} - 1.85 \\quad\\text{(disk)}
+
+    Eq. 8.4 is printed with ``L/D``. The friction is that of the flow in the bore, whose
+    Reynolds number and roughness are on ``d``, so pigfem uses ``L/d`` for both kinds;
+    ``friction_on="pipe"`` reproduces the printed Eq. 8.4 (4-7 % lower ``Cd`` for
+    Table 8.1).
+    """
+    if kind not in KINDS:
+        raise InputError(f"bypass kind must be one of {KINDS}, got {kind!r}")
+    if friction_on not in FRICTION_BASES:
+        raise InputError(f"friction_on must be one of {FRICTION_BASES}, got {friction_on!r}")
+    g = geometry
+    if g.d == 0.0:
+        raise InputError("a closed bypass (d = 0) has no loss coefficient")
+    a = g.area_ratio
+    f = churchill_fanning(re, g.roughness / g.d)
+    length_ratio = g.L / (g.d if friction_on == "bypass" else g.D)
+    cd = contraction_idelchik(a) + 4.0 * f * length_ratio
+    if kind == "plain":
+        return cd + expansion_borda_carnot(a)
+    if not g.has_disk:
+        raise InputError("a disk bypass needs dplate and wplate in the geometry")
+    return cd + deflector_disk_loss(g.d, g.dplate, g.wplate)
+
+
+def bypass_pressure_drop(
+    geometry: BypassGeometry,
+    fluid: Fluid = WATER,
+    *,
+    re=None,
+    velocity=None,
+    kind: str = "plain",
+    friction_on: str = "bypass",
+) -> BypassDrop:
+    """Pressure drop over a bypass at given Reynolds numbers or bypass velocities.
+
+    Parameters
+    ----------
+    geometry : BypassGeometry
+        Pipe and bypass dimensions [m].
+    fluid : Fluid
+        Density [kg/m^3] and viscosity [Pa s]; water (998, 1e-3) by default.
+    re, velocity : float or array_like
+        Exactly one of: Reynolds number on the bypass [-], bulk bypass velocity [m/s] (> 0).
+    kind : {"plain", "disk"}
+        Bypass kind, see :func:`bypass_cd`.
+    friction_on : {"bypass", "pipe"}
+        See :func:`bypass_cd`.
+
+    Returns
+    -------
+    BypassDrop
+
+    Notes
+    -----
+    Thesis Eq. 8.6:
+
+    .. math:: \\Delta P = \\tfrac12 \\rho C_d u^2
+    """
+    if (re is None) == (velocity is None):
+        raise InputError("give exactly one of re and velocity")
+    if geometry.d == 0.0:
+        raise InputError("a closed bypass (d = 0) carries no flow")
+    if re is not None:
+        re = np.atleast_1d(np.asarray(re, dtype=float))
+        velocity = re * fluid.viscosity / (fluid.rho * geometry.d)
+    else:
+        velocity = np.atleast_1d(np.asarray(velocity, dtype=float))
+        re = reynolds_number(velocity, geometry.d, fluid)
+    fan = np.atleast_1d(churchill_fanning(re, geometry.roughness / geometry.d))
+    cd = np.atleast_1d(bypass_cd(geometry, re, kind=kind, friction_on=friction_on))
+    dp = 0.5 * fluid.rho * cd * velocity**2
+    return BypassDrop(kind, re, velocity, fan, 4.0 * fan, cd, dp)
+
+
+def bypass_dp(
+    bypass: BypassGeometry,
+    relative_velocity,
+    fluid: Fluid = WATER,
+    *,
+    kind: str = "plain",
+    friction_on: str = "bypass",
+) -> float:
+    """Pressure over a bypass pig for the fluid's speed relative to it [Pa].
+
+    Parameters
+    ----------
+    bypass : BypassGeometry
+        Pipe and bypass dimensions [m] (``d > 0``).
+    relative_velocity : float
+        ``umix - upig`` [m/s], >= 0.
+    fluid : Fluid
+        Density [kg/m^3], viscosity [Pa s].
+    kind, friction_on : str
+        See :func:`pigfem.flow.pressure_drop.bypass_cd`.
+
+    Notes
+    -----
+    Continuity through the pig gives the bypass velocity ``u = (umix - upig) A0/A1``, so
+    Eq. 2.7 and Eq. 8.6 are one law with ``Cd_2.7 = Cd_8.6 (A0/A1)**2``:
+
+    .. math:: \\Delta P = \\tfrac12 \\rho C_d u^2
+              = \\tfrac12 \\rho C_d \\frac{A_0^2}{A_1^2} (u_{mix} - u_{pig})^2
+    """
+    w = float(relative_velocity)
+    if w == 0.0:
+        return 0.0  # the exact limit: every term of Cd u**2 vanishes with u
+    u = w / bypass.area_ratio
+    re = float(reynolds_number(u, bypass.d, fluid))
+    cd = float(bypass_cd(bypass, re, kind=kind, friction_on=friction_on))
+    return 0.5 * fluid.rho * cd * u * u

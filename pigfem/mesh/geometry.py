@@ -1,0 +1,472 @@
+"""Parametric gmsh meshes with named boundaries, as scikit-fem meshes, cached on disk.
+
+Three geometries, all in the meridian / plane-strain plane with coordinate 0 = ``r`` (or
+``x``) and 1 = ``z`` (see :mod:`pigfem.core.axisym`):
+
+- :func:`disk_mesh`: the sealing disk cross-section ``ri <= r <= rs``, ``-t/2 <= z <= t/2``
+  with groups ``clamp_front``, ``clamp_back`` (``ri..rp``), ``face_front``, ``face_back``
+  (``rp..rim``), ``rim``, ``bore`` and ``chamfer`` when ``disk.chamfer > 0``;
+- :func:`half_cylinder_mesh`: the lower half of a cylinder of radius ``R`` touching
+  ``z = 0`` at ``r = 0``, flat cut face ``flat`` at ``z = R`` (where the load goes),
+  ``contact`` (the refined arc ``|x| <= contact_width``) and ``arc`` (the rest);
+- :func:`rectangle_mesh`: ``L x h`` from an origin with ``left``, ``right``, ``bottom``,
+  ``top`` (cantilever; with an origin ``(ri, 0)`` the thick-cylinder section of Lame).
+
+Meshes are first order (scikit-fem 12 keeps the boundary tags of first-order gmsh meshes
+only, PLATFORM.md); the FEM puts ``ElementTriP2`` on them, and ``half_cylinder_mesh(...,
+order=2)`` returns a ``MeshTri2`` with its arc mid-edge nodes on the circle. Conversion reads
+the gmsh API directly (nodes, elements, the line elements of each physical curve) and matches
+boundary segments to ``mesh.facets`` (:mod:`pigfem.mesh.data`), so no tag passes through a
+file; ``MeshResult.write`` gives ``.msh`` files that ``skfem.MeshTri.load`` reads back with
+the same boundaries.
+
+A mesh is cached as one ``.npz`` in ``meshes/`` (or ``$PIGFEM_MESH_CACHE``, or the
+``cache_dir`` argument) keyed by a hash of the geometry, the sizes, the gmsh version (read
+from the package metadata, so a cache hit never imports gmsh) and :data:`MESH_CODE_VERSION`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import threading
+from importlib import metadata
+
+import numpy as np
+
+from pigfem.core.errors import GeometryError, InputError
+from pigfem.mesh.data import MeshInfo, MeshResult, assemble, cache_dir, load, min_angles_deg, store
+
+__all__ = [
+    "MAX_ELEMENTS",
+    "MESH_CODE_VERSION",
+    "MeshInfo",
+    "MeshResult",
+    "cache_dir",
+    "disk_mesh",
+    "half_cylinder_mesh",
+    "min_angles_deg",
+    "rectangle_mesh",
+]
+
+#: bump when the geometry or meshing code changes, so stale cache entries are not reused
+MESH_CODE_VERSION = 2
+#: refuse meshes beyond this many estimated elements (a size typo in mm instead of m)
+MAX_ELEMENTS = 2_000_000
+#: most halvings of the element size at refined features (2**8 = 256 x finer)
+MAX_REFINE = 8
+#: linear size ramp length in units of (size - fine size): growth about 1.25 per element
+_GRADING = 4.0
+_GMSH_LOCK = threading.Lock()
+
+
+# ---------------------------------------------------------------- public builders
+def disk_mesh(
+    disk,
+    size=None,
+    refine=2,
+    *,
+    element="triangle",
+    chamfer_angle=math.pi / 4,
+    cache_dir=None,
+    use_cache=True,
+) -> MeshResult:
+    """Mesh the cross-section of a sealing disk in (r, z).
+
+    Parameters
+    ----------
+    disk : pigfem.core.disk.SealingDisk
+        Geometry: ``rs``, ``ri``, ``t`` [m], ``clamping`` [-] (``rp = clamping rs``),
+        ``chamfer`` [m].
+    size : float, optional
+        Element size away from the rim and spacer edge [m]; default ``t / 4``.
+    refine : int, optional
+        Halvings of the size at the rim and at the spacer edge ``r = rp``.
+    element : {"triangle", "quad"}
+        Element shape (quads by recombination and one subdivision).
+    chamfer_angle : float, optional
+        Rim rotation ``beta_w`` [rad] at which the worn flat lay parallel to the pipe wall.
+        The chamfer is the straight cut of length ``c = disk.chamfer`` at the front
+        (``z = +t/2``) rim corner, ``c cos(beta_w)`` along the rim face and
+        ``c sin(beta_w)`` along the front face, so that it is parallel to the wall when the
+        rim has rotated by ``beta_w`` (thesis Fig. 3.3).
+    cache_dir : path-like, optional
+        Cache directory (default ``$PIGFEM_MESH_CACHE`` or the repository's ``meshes/``).
+    use_cache : bool
+        Read and write the cache.
+
+    Notes
+    -----
+    THESIS.md section 0 (thesis Fig. 3.3, Eq. 3.5, 4.1-4.2): ``rp = zeta rs``. The pig
+    travels to ``+z``; the rim trails (bends to ``-z``), so the front rim corner touches the
+    wall and wears: that is where the chamfer is. The spacer clamps ``ri <= r <= rp`` on
+    both faces. A cut parallel to the wall at rim rotation :math:`\\beta` lies
+    :math:`e = c \\sin\\beta \\cos\\beta` inside the sharp corner, the term of the thesis's
+    projected height:
+
+    .. math:: l' = r - r_p - \\tfrac{t}{2} \\sin\\beta + c \\sin\\beta \\cos\\beta
+    """
+    rs, ri, t, rp, c = (float(v) for v in (disk.rs, disk.ri, disk.t, disk.rp, disk.chamfer))
+    size = t / 4.0 if size is None else size
+    hmin = _check_sizes(size, refine, t, "disk thickness t")
+    if not 0 < ri < rp < rs or t <= 0:
+        raise GeometryError(f"need 0 < ri < rp < rs and t > 0, got ri={ri}, rp={rp}, rs={rs}")
+    if not 0 <= c < t:
+        raise GeometryError(f"chamfer must lie in [0, t={t}) m, got {c}")
+    if not 0 < chamfer_angle < math.pi / 2:
+        raise GeometryError(f"chamfer_angle must lie in (0, pi/2) rad, got {chamfer_angle}")
+    depth, along = c * math.sin(chamfer_angle), c * math.cos(chamfer_angle)
+    if c > 0 and rs - depth <= rp + hmin:
+        raise GeometryError(f"chamfer depth {depth:.4g} m reaches the spacer edge rp={rp:.4g} m")
+    _check_count((rs - ri) * t, hmin, size)
+    h = t / 2.0
+    pts = [(ri, -h), (rp, -h), (rs, -h)]
+    if c > 0:
+        pts += [(rs, h - along), (rs - depth, h)]
+    else:
+        pts += [(rs, h)]
+    pts += [(rp, h), (ri, h)]
+    n = len(pts)
+    names = ["clamp_back", "face_back", "rim"] + (["chamfer"] if c > 0 else [])
+    names += ["face_front", "clamp_front", "bore"]
+    curves = [("line", i, (i + 1) % n, nm) for i, nm in enumerate(names)]
+    # the spacer edges (points 1, n-2) and the whole rim (with its chamfer)
+    fine = [("points", [1, n - 2]), ("curves", [2, 3] if c > 0 else [2])]
+    params = {
+        "rs": rs,
+        "ri": ri,
+        "t": t,
+        "rp": rp,
+        "chamfer": c,
+        "chamfer_angle": float(chamfer_angle),
+    }
+    spec = _spec("disk", params, pts, curves, fine, size, refine, element)
+    return _build(spec, cache_dir, use_cache)
+
+
+def half_cylinder_mesh(
+    radius,
+    size=None,
+    refine=3,
+    *,
+    contact_width=None,
+    quarter=False,
+    element="triangle",
+    order=1,
+    cache_dir=None,
+    use_cache=True,
+) -> MeshResult:
+    """Mesh the lower half of a cylinder for a Hertz line-contact check (plane strain).
+
+    Parameters
+    ----------
+    radius : float
+        Cylinder radius ``R`` [m]; centre at ``(0, R)``, initial contact point ``(0, 0)``.
+    size : float, optional
+        Element size away from the contact zone [m]; default ``R / 8``.
+    refine : int, optional
+        Halvings of the size on the contact arc.
+    contact_width : float, optional
+        Half-width of the refined arc, ``|x| <= contact_width`` [m]; default ``R / 4``.
+    quarter : bool
+        Mesh only ``x >= 0`` and add the group ``symmetry`` at ``x = 0``.
+    order : {1, 2}
+        2 returns a ``skfem.MeshTri2`` (triangles only) with the mid-edge nodes of ``contact``
+        and ``arc`` on the circle, so a P2 field sees the exact circle to O(h^3) instead of
+        chords with sagitta ``h^2 / (8 R)``; built from the same cached first-order mesh.
+    element, cache_dir, use_cache
+        As in :func:`disk_mesh`.
+
+    Notes
+    -----
+    Groups: ``contact`` (refined arc), ``arc`` (rest of the curved face), ``flat`` (the cut
+    face ``z = R`` through the centre, where the load or displacement is applied) and
+    ``symmetry`` for ``quarter``. A node sits at the initial contact point.
+    """
+    R = _positive("radius", radius)
+    size = R / 8.0 if size is None else size
+    hmin = _check_sizes(size, refine, R, "radius")
+    w = R / 4.0 if contact_width is None else _positive("contact_width", contact_width)
+    if not hmin <= w < 0.95 * R:
+        raise GeometryError(f"contact_width must lie in [{hmin:.3g}, 0.95 R) m, got {w}")
+    _check_count((0.5 if quarter else 1.0) * math.pi * R**2 / 2, hmin, size, w)
+    zw = R - math.sqrt(R * R - w * w)
+    if quarter:
+        pts = [(0.0, R), (0.0, 0.0), (w, zw), (R, R)]
+        curves = [
+            ("line", 0, 1, "symmetry"),
+            ("arc", 1, 0, 2, "contact"),
+            ("arc", 2, 0, 3, "arc"),
+            ("line", 3, 0, "flat"),
+        ]
+        fine = [("curves", [1])]
+    else:
+        pts = [(0.0, R), (-R, R), (-w, zw), (0.0, 0.0), (w, zw), (R, R)]
+        curves = [
+            ("arc", 1, 0, 2, "arc"),
+            ("arc", 2, 0, 3, "contact"),
+            ("arc", 3, 0, 4, "contact"),
+            ("arc", 4, 0, 5, "arc"),
+            ("line", 5, 1, "flat"),
+        ]
+        fine = [("curves", [1, 2])]
+    if order not in (1, 2) or (order == 2 and element != "triangle"):
+        raise InputError(f"order must be 1, or 2 with triangles, got {order!r} ({element})")
+    params = {"radius": R, "contact_width": w, "quarter": bool(quarter)}
+    spec = _spec("half_cylinder", params, pts, curves, fine, size, refine, element)
+    return _build(spec, cache_dir, use_cache, order)
+
+
+def rectangle_mesh(
+    length,
+    height,
+    size=None,
+    *,
+    origin=(0.0, 0.0),
+    element="triangle",
+    structured=True,
+    cache_dir=None,
+    use_cache=True,
+) -> MeshResult:
+    """Mesh the rectangle ``origin + [0, L] x [0, h]`` (cantilever, Lame section).
+
+    Parameters
+    ----------
+    length, height : float
+        Side lengths along coordinate 0 and 1 [m].
+    size : float, optional
+        Element size [m]; default ``min(L, h) / 4``.
+    origin : tuple of float
+        Lower-left corner [m]; ``(ri, 0)`` gives the thick-cylinder section ``ri..ri+L``.
+    structured : bool
+        A transfinite grid of ``ceil(L/size) x ceil(h/size)`` cells (quads, or each split
+        into two right triangles), so a ladder halves ``h`` exactly; else unstructured.
+    element, cache_dir, use_cache
+        As in :func:`disk_mesh`.
+    """
+    L, H = _positive("length", length), _positive("height", height)
+    x0, y0 = (float(v) for v in origin)
+    if not (math.isfinite(x0) and math.isfinite(y0)):
+        raise GeometryError(f"origin must be finite, got {origin}")
+    size = min(L, H) / 4.0 if size is None else size
+    hmin = _check_sizes(size, 0, min(L, H), "shorter side")
+    _check_count(L * H, hmin, size)
+    pts = [(x0, y0), (x0 + L, y0), (x0 + L, y0 + H), (x0, y0 + H)]
+    curves = [
+        ("line", 0, 1, "bottom"),
+        ("line", 1, 2, "right"),
+        ("line", 2, 3, "top"),
+        ("line", 3, 0, "left"),
+    ]
+    params = {"length": L, "height": H, "origin": [x0, y0]}
+    spec = _spec("rectangle", params, pts, curves, [], size, 0, element)
+    if structured:
+        spec["structured"] = [
+            max(1, math.ceil(L / size - 1e-9)),
+            max(1, math.ceil(H / size - 1e-9)),
+        ]
+    return _build(spec, cache_dir, use_cache)
+
+
+# ---------------------------------------------------------------- validation
+def _positive(name, value) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise GeometryError(f"{name} must be a number, got {value!r}") from None
+    if not (math.isfinite(v) and v > 0):
+        raise GeometryError(f"{name} must be finite and > 0, got {value!r}")
+    return v
+
+
+def _check_sizes(size, refine, span, what) -> float:
+    size = _positive("size", size)
+    if size > span:
+        raise GeometryError(f"size {size:.4g} m is larger than the {what} {span:.4g} m")
+    if isinstance(refine, bool) or not isinstance(refine, (int, np.integer)):
+        raise InputError(f"refine must be an integer, got {refine!r}")
+    if not 0 <= refine <= MAX_REFINE:
+        raise InputError(f"refine must lie in [0, {MAX_REFINE}], got {refine}")
+    return size / 2.0**refine
+
+
+def _check_count(area, hmin, size, fine_extent=None) -> None:
+    # equilateral triangles of side h cover sqrt(3)/4 h^2 each
+    coarse = area / (math.sqrt(3) / 4 * size**2)
+    extent = fine_extent if fine_extent is not None else _GRADING * (size - hmin) + hmin
+    fine = min(area, 4.0 * extent**2) / (math.sqrt(3) / 4 * hmin**2)
+    if coarse + fine > MAX_ELEMENTS:
+        raise GeometryError(
+            f"about {coarse + fine:.3g} elements exceed MAX_ELEMENTS={MAX_ELEMENTS} "
+            f"(size {size:.3g} m, fine size {hmin:.3g} m): are the sizes in metres?"
+        )
+
+
+# ---------------------------------------------------------------- spec, cache, gmsh
+def _spec(kind, params, pts, curves, fine, size, refine, element) -> dict:
+    if element not in ("triangle", "quad"):
+        raise InputError(f"element must be 'triangle' or 'quad', got {element!r}")
+    return {
+        "kind": kind,
+        "params": params,
+        "points": [[float(x), float(y)] for x, y in pts],
+        "curves": [list(c) for c in curves],
+        "fine": [[f[0], list(f[1])] for f in fine],
+        "size": float(size),
+        "refine": int(refine),
+        "element": element,
+    }
+
+
+def _gmsh_version() -> str:
+    try:
+        return metadata.version("gmsh")
+    except metadata.PackageNotFoundError:  # a system gmsh without pip metadata
+        return "unknown"
+
+
+def _key(spec) -> str:
+    blob = json.dumps(
+        {"spec": spec, "gmsh": _gmsh_version(), "code": MESH_CODE_VERSION}, sort_keys=True
+    )
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]
+
+
+def _build(spec, cache, use_cache, order=1) -> MeshResult:
+    key = _key(spec)
+    path = cache_dir(cache) / f"{spec['kind']}-{key}.npz"
+    cached = load(path) if use_cache else None
+    if cached is not None:
+        return assemble(spec, key, _gmsh_version(), *cached, True, order=order)
+    p, t, segs = _run_gmsh(spec)
+    result = assemble(spec, key, _gmsh_version(), p, t, segs, False, order=order)
+    if use_cache:
+        store(path, p, t, segs, result.info)
+    return result
+
+
+def _run_gmsh(spec):
+    """Build the geometry of ``spec`` in gmsh, mesh it, and return (p, t, segments)."""
+    import gmsh
+
+    # gmsh keeps one global state: one mesh at a time per process
+    with _GMSH_LOCK:
+        owner = not gmsh.isInitialized()
+        if owner:
+            gmsh.initialize([], readConfigFiles=False, interruptible=False)
+        terminal = gmsh.option.getNumber("General.Terminal")
+        try:
+            gmsh.option.setNumber("General.Terminal", 0)
+            gmsh.model.add(f"pigfem-{spec['kind']}")
+            return _mesh_spec(gmsh, spec)
+        except Exception as exc:  # gmsh raises bare Exceptions with its last error
+            raise GeometryError(f"gmsh could not mesh the {spec['kind']}: {exc}") from exc
+        finally:
+            if owner:
+                gmsh.finalize()
+            else:  # leave a caller's gmsh session as it was
+                gmsh.model.remove()
+                gmsh.option.setNumber("General.Terminal", terminal)
+
+
+def _mesh_spec(gmsh, spec):
+    geo, opt = gmsh.model.geo, gmsh.option
+    quad = spec["element"] == "quad"
+    grid = spec.get("structured")
+    # a quad subdivision halves every edge, so mesh twice as coarse first
+    scale = 2.0 if quad and not grid else 1.0
+    size, hmin = scale * spec["size"], scale * spec["size"] / 2.0 ** spec["refine"]
+    ptag = [geo.addPoint(x, y, 0.0, size) for x, y in spec["points"]]
+    ctag, groups = [], {}
+    for c in spec["curves"]:
+        if c[0] == "line":
+            tag = geo.addLine(ptag[c[1]], ptag[c[2]])
+        else:
+            tag = geo.addCircleArc(ptag[c[1]], ptag[c[2]], ptag[c[3]])
+        ctag.append(tag)
+        groups.setdefault(c[-1], []).append(tag)
+    loop = geo.addCurveLoop(ctag)
+    surf = geo.addPlaneSurface([loop])
+    geo.synchronize()
+    for name, tags in groups.items():
+        gmsh.model.addPhysicalGroup(1, tags, name=name)
+    gmsh.model.addPhysicalGroup(2, [surf], name=spec["kind"])
+
+    field = gmsh.model.mesh.field
+    fields = []
+    for what, idx in spec["fine"] if spec["refine"] > 0 else []:
+        d = field.add("Distance")
+        if what == "points":
+            field.setNumbers(d, "PointsList", [ptag[i] for i in idx])
+        else:
+            field.setNumbers(d, "CurvesList", [ctag[i] for i in idx])
+            # sample each curve at half the fine size, so the field sees the whole curve
+            longest = max(_curve_length(spec, spec["curves"][i]) for i in idx)
+            field.setNumber(d, "Sampling", int(min(2e4, max(100, 2 * longest / hmin))))
+        th = field.add("Threshold")
+        field.setNumber(th, "InField", d)
+        field.setNumber(th, "SizeMin", hmin)
+        field.setNumber(th, "SizeMax", size)
+        field.setNumber(th, "DistMin", hmin)
+        field.setNumber(th, "DistMax", hmin + _GRADING * (size - hmin))
+        fields.append(th)
+    cst = field.add("MathEval")
+    field.setString(cst, "F", repr(size))
+    fields.append(cst)
+    fmin = field.add("Min")
+    field.setNumbers(fmin, "FieldsList", fields)
+    field.setAsBackgroundMesh(fmin)
+    opt.setNumber("Mesh.MeshSizeExtendFromBoundary", 0)
+    opt.setNumber("Mesh.MeshSizeFromPoints", 0)
+    opt.setNumber("Mesh.MeshSizeFromCurvature", 0)
+    opt.setNumber("Mesh.Algorithm", 8 if quad else 6)
+    if grid:
+        for tag, nseg in zip(ctag, grid * 2, strict=True):
+            gmsh.model.mesh.setTransfiniteCurve(tag, nseg + 1)
+        gmsh.model.mesh.setTransfiniteSurface(surf)
+        if quad:
+            gmsh.model.mesh.setRecombine(2, surf)
+    elif quad:
+        opt.setNumber("Mesh.RecombineAll", 1)
+        opt.setNumber("Mesh.SubdivisionAlgorithm", 1)
+    gmsh.model.mesh.generate(2)
+    return _extract(gmsh, groups, quad)
+
+
+def _curve_length(spec, curve) -> float:
+    """Length of a line or circular arc of ``spec`` [m]."""
+    pts = np.asarray(spec["points"], dtype=float)
+    if curve[0] == "line":
+        return float(np.linalg.norm(pts[curve[2]] - pts[curve[1]]))
+    a, c, b = pts[curve[1]], pts[curve[2]], pts[curve[3]]
+    u, v = a - c, b - c
+    angle = math.atan2(abs(u[0] * v[1] - u[1] * v[0]), float(u @ v))
+    return float(np.linalg.norm(u)) * angle
+
+
+def _extract(gmsh, groups, quad):
+    mesh = gmsh.model.mesh
+    tags, coords, _ = mesh.getNodes()
+    lookup = np.full(int(tags.max()) + 1, -1, dtype=np.int64)
+    lookup[tags.astype(np.int64)] = np.arange(tags.size)
+    xy = coords.reshape(-1, 3)[:, :2].T
+    etype, k = (3, 4) if quad else (2, 3)
+    _, enodes = mesh.getElementsByType(etype)
+    if enodes.size == 0:
+        raise GeometryError("gmsh produced no elements")
+    if quad and mesh.getElementsByType(2)[0].size:
+        raise GeometryError("gmsh left triangles in a quadrilateral mesh")
+    t = lookup[enodes.astype(np.int64)].reshape(-1, k).T
+    segs = {}
+    for name, ctags in groups.items():
+        parts = [mesh.getElementsByType(1, c)[1] for c in ctags]
+        segs[name] = lookup[np.concatenate(parts).astype(np.int64)].reshape(-1, 2).T
+    # drop geometry-only nodes (the arc centre) and renumber compactly
+    used = np.unique(t)
+    new = np.full(xy.shape[1], -1, dtype=np.int64)
+    new[used] = np.arange(used.size)
+    segs = {n: new[s] for n, s in segs.items()}
+    if any(np.any(s < 0) for s in segs.values()):
+        raise GeometryError("a boundary segment references a node of no element")
+    return xy[:, used], new[t], segs

@@ -1,0 +1,213 @@
+"""Render scenes: what each picture shows, the data it needs, and a cache for that data.
+
+A scene is a data function (runs only the model it needs and returns plain arrays) and a
+draw function from :mod:`pigfem.report.render`. The data is cached as ``.npz`` keyed by the scene,
+its parameters and the pigfem sources, so a second render of an unchanged scene solves
+nothing and imports neither gmsh nor scikit-fem; only drawing imports PyVista.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from pigfem.core.errors import InputError
+from pigfem.verify.discovery import source_digest
+
+__all__ = ["SCENES", "Scene", "render_scene", "scene_data"]
+
+#: default cache of scene data (beside the report cache)
+CACHE = Path("reports") / ".cache" / "scenes"
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A named picture: ``data(**params) -> dict of arrays``, ``draw(data, out) -> Path``."""
+
+    name: str
+    title: str
+    data: Callable[..., dict]
+    draw: Callable[[dict, Path], Path]
+    params: dict = field(default_factory=dict)
+
+
+# ---------------------------------------------------------------- data functions
+def _disk_data(disk="bh-53", oversize_pct=6.0, material="svk", mu=0.3):
+    from pigfem.core.disk import get_disk
+    from pigfem.core.materials import material_by_name
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
+
+    d = get_disk(disk)
+    model = DiskModel(d, material_by_name(material), TipLoad(mu))
+    sw = model.sweep([float(oversize_pct)], keep_states=True)
+    x = sw.states[-1]
+    mesh = model.problem.mesh
+    return {
+        "points": mesh.p,
+        "triangles": mesh.t,
+        "displacement": model.vertex_displacement(x),
+        "von_mises": model.von_mises(x),
+        "pipe_radius": np.array(sw.points[-1].pipe_radius),
+        "fcirc": np.array(sw.points[-1].fcirc),
+    }
+
+
+def _shapes_data(disk="bh-53", oversizes=(1.0, 2.0, 3.0, 4.0, 5.0, 6.0), material="svk", mu=0.3):
+    from pigfem.core.disk import get_disk
+    from pigfem.core.materials import material_by_name
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
+
+    d = get_disk(disk)
+    model = DiskModel(d, material_by_name(material), TipLoad(mu))
+    sw = model.sweep(list(oversizes), keep_states=True)
+    out = {"oversizes": np.array([p.oversize_pct for p in sw.points])}
+    for pt, x in zip(sw.points, sw.states, strict=True):
+        out[f"mid_{pt.oversize_pct:.1f}"] = model.midsurface(x)
+    return out
+
+
+def _hertz_data(indentation=0.05, material="linear", size=0.1):
+    from pigfem.fem.fields import cauchy_stress, vertex_displacement, vertex_field
+    from pigfem.fem.hertz import HertzFEM
+
+    model = HertzFEM(material, size=size, max_indentation=indentation)
+    pt = model.run([float(indentation)])[-1]
+    x = model.solution.x
+    mesh = model.mesh
+    nv = int(np.max(mesh.t)) + 1
+    sig_yy = vertex_field(model.problem, cauchy_stress(model.problem, x)[1, 1])
+    return {
+        "points": mesh.p[:, :nv],
+        "triangles": mesh.t[:3],
+        "displacement": vertex_displacement(model.problem, x)[:, :nv],
+        "pressure": -sig_yy[:nv],
+        "half_width": np.array(pt.half_width),
+        "half_width_hertz": np.array(pt.half_width_hertz),
+        "peak_pressure": np.array(pt.peak_pressure),
+    }
+
+
+def _beam_data(nodes=200, scale=0.08):
+    from pigfem.bem.beam import TABLE_6_1, solve_cantilever
+
+    res = solve_cantilever(int(nodes), "exact", TABLE_6_1)
+    sol = res.solution
+    ref = sol.mesh.nodes.T
+    u = sol.u.T
+    mag = float(np.max(np.linalg.norm(u, axis=0)))
+    factor = scale * TABLE_6_1.L / mag
+    return {
+        "ref": ref,
+        "deformed": ref + factor * u,
+        "factor": np.array(factor),
+        "tip_deflection": np.array(res.tip_deflection),
+    }
+
+
+# ---------------------------------------------------------------- draw functions
+def _draw_disk(data, out):
+    from pigfem.report.render import draw_disk_sector
+
+    return draw_disk_sector(
+        data["points"],
+        data["displacement"],
+        data["triangles"],
+        data["von_mises"],
+        float(data["pipe_radius"]),
+        out,
+        title=f"Sealing disk bh-53 in the pipe, Fcirc = {float(data['fcirc']):.0f} N/rad",
+    )
+
+
+def _draw_shapes(data, out):
+    from pigfem.report.render import draw_profiles
+
+    curves = {f"{k[4:]} %": v for k, v in data.items() if k.startswith("mid_")}
+    return draw_profiles(curves, out, title="Deformed mid-surfaces, 1-6 % oversize (FEM)")
+
+
+def _draw_hertz(data, out):
+    from pigfem.report.render import draw_surface_field
+
+    a = float(data["half_width"])
+    return draw_surface_field(
+        data["points"],
+        data["triangles"],
+        data["pressure"] / 1e6,
+        out,
+        label="-sigma_yy [MPa]",
+        displacement=data["displacement"],
+        title=(
+            f"Hertz cylinder R = 2 m on a flat (quarter model): a = {a:.3f} m "
+            f"(Hertz {float(data['half_width_hertz']):.3f} m), "
+            f"p0 = {float(data['peak_pressure']) / 1e6:.2f} MPa"
+        ),
+    )
+
+
+def _draw_beam(data, out):
+    from pigfem.report.render import draw_beam
+
+    factor = float(data["factor"])
+    return draw_beam(
+        data["ref"],
+        data["deformed"],
+        out,
+        factor=factor,
+        title=f"BEM cantilever (Table 6.1), displacement x {factor:.3g}",
+    )
+
+
+SCENES: dict[str, Scene] = {
+    s.name: s
+    for s in (
+        Scene("disk", "deformed disk revolved, von Mises stress", _disk_data, _draw_disk),
+        Scene(
+            "oversize-shapes",
+            "mid-surfaces at 1-6 % oversize (cf. Fig. 3.11)",
+            _shapes_data,
+            _draw_shapes,
+        ),
+        Scene(
+            "hertz", "Hertz contact zone with the contact-normal stress", _hertz_data, _draw_hertz
+        ),
+        Scene("bem-beam", "BEM cantilever deformed boundary", _beam_data, _draw_beam),
+    )
+}
+
+
+def _key(scene: Scene, params: dict) -> str:
+    h = hashlib.sha256(scene.name.encode())
+    h.update(json.dumps(params, sort_keys=True, default=str).encode())
+    h.update(source_digest().encode())
+    return h.hexdigest()[:16]
+
+
+def scene_data(name: str, cache_dir: Path | None = CACHE, **params) -> dict:
+    """The data of a scene, from the cache when the scene and pigfem are unchanged."""
+    if name not in SCENES:
+        raise InputError(f"unknown scene {name!r} (known: {', '.join(SCENES)})")
+    scene = SCENES[name]
+    params = {**scene.params, **params}
+    path = None
+    if cache_dir is not None:
+        path = Path(cache_dir) / f"{name}-{_key(scene, params)}.npz"
+        if path.exists():
+            with np.load(path) as z:
+                return {k: z[k] for k in z.files}
+    data = {k: np.asarray(v) for k, v in scene.data(**params).items()}
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        np.savez(path, **data)
+    return data
+
+
+def render_scene(name: str, out, cache_dir: Path | None = CACHE, **params) -> Path:
+    """Render a scene to a PNG file (PyVista off-screen)."""
+    data = scene_data(name, cache_dir, **params)
+    return SCENES[name].draw(data, Path(out))

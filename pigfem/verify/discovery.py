@@ -1,0 +1,66 @@
+"""Finding the verification cases, and the digest of pigfem's sources that keys caches.
+
+The cases live in the project's ``verification/`` folder, one module per case, installed as
+the package :data:`CASES_PACKAGE` (a pigfem-specific name, so it cannot clash with another
+distribution's ``verification`` package). They are imported by name at run time: the
+library never imports a case statically.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import importlib
+import pkgutil
+from pathlib import Path
+
+from pigfem.core.errors import InputError
+from pigfem.verify.case import Case
+
+__all__ = ["CASES_PACKAGE", "discover", "get_case", "source_digest"]
+
+#: the installed package that holds the verification cases (the ``verification/`` folder)
+CASES_PACKAGE = "pigfem_verification"
+
+
+def discover(package: str = CASES_PACKAGE) -> dict[str, Case]:
+    """Import every module of ``package`` and collect its ``CASE``, by name (sorted)."""
+    pkg = importlib.import_module(package)
+    cases: dict[str, Case] = {}
+    for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda m: m.name):
+        if info.name.startswith("_"):
+            continue
+        mod = importlib.import_module(f"{package}.{info.name}")
+        case = getattr(mod, "CASE", None)
+        if isinstance(case, Case):
+            cases[case.name] = case
+    return cases
+
+
+def get_case(name: str, package: str = CASES_PACKAGE) -> Case:
+    """Import one case by module name without importing the other cases."""
+    try:
+        mod = importlib.import_module(f"{package}.{name}")
+    except ModuleNotFoundError as exc:
+        if exc.name == f"{package}.{name}":
+            known = ", ".join(sorted(discover(package)))
+            raise InputError(f"unknown verification case {name!r} (known: {known})") from None
+        raise
+    case = getattr(mod, "CASE", None)
+    if not isinstance(case, Case):
+        raise InputError(f"verification module {name!r} defines no CASE")
+    return case
+
+
+@functools.cache
+def source_digest() -> str:
+    """SHA-256 of every pigfem source file (names and bytes), read once per process.
+
+    Cache keys of case runs and render scenes include it, so any change to the library
+    invalidates them.
+    """
+    h = hashlib.sha256()
+    for f in sorted(Path(__file__).resolve().parents[1].rglob("*.py")):
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    return h.hexdigest()

@@ -1,0 +1,66 @@
+"""Observed convergence orders: a least-squares line through log error against log h."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import asdict
+from typing import Any
+
+import numpy as np
+
+from pigfem.core.errors import InputError
+from pigfem.verify.case import Result, compare
+
+__all__ = ["observed_order", "order_result"]
+
+
+def observed_order(resolution: Sequence[float], error: Sequence[float]) -> float:
+    """Observed convergence order from a least-squares line through ``log error``.
+
+    Parameters
+    ----------
+    resolution : sequence of float
+        Mesh size ``h`` of each rung [m or -]; pass ``1/N`` for node counts ``N`` (1D
+        boundaries) or ``N**-0.5`` for 2D node counts so the slope is the order in ``h``.
+    error : sequence of float
+        Error at each rung (> 0).
+
+    Returns
+    -------
+    float
+        Slope ``p`` of ``log e = p log h + c``.
+
+    Notes
+    -----
+    At least three rungs are required, as in scikit-fem's ``tests/test_convergence.py``.
+    """
+    h = np.asarray(resolution, dtype=float)
+    e = np.asarray(error, dtype=float)
+    if h.size < 3 or h.shape != e.shape:
+        raise InputError("observed_order needs at least three (h, error) pairs of equal length")
+    if np.any(h <= 0) or np.any(e <= 0) or not np.all(np.isfinite(e)):
+        raise InputError("observed_order needs positive, finite h and errors")
+    p, _ = np.polyfit(np.log(h), np.log(e), 1)
+    return float(p)
+
+
+def order_result(
+    case: str,
+    quantity: str,
+    resolution: Sequence[float],
+    error: Sequence[float],
+    expected: float,
+    tolerance: float,
+    **extra: Any,
+) -> Result:
+    """A :class:`Result` for an observed convergence order (absolute error on the order).
+
+    Passes when the fitted order is within ``tolerance`` of ``expected`` *or above it*
+    (super-convergence is not a failure).
+    """
+    p = observed_order(resolution, error)
+    res = compare(case, quantity, p, expected, tolerance, kind="abs", **extra)
+    if p > expected and math.isfinite(p):
+        res = Result(**{**asdict(res), "passed": True})
+    return res
