@@ -8,8 +8,8 @@ pytest.importorskip("gmsh")
 
 from pigfem.core.disk import get_disk
 from pigfem.core.errors import ConvergenceError, InputError
-from pigfem.core.materials import LinearElastic, StVenantKirchhoff
-from pigfem.fem.disk.tip import DiskModel, TipLoad, default_mooney_rivlin
+from pigfem.core.materials import LinearElastic, StVenantKirchhoff, default_mooney_rivlin
+from pigfem.fem.disk.tip import DiskModel, TipLoad
 
 E, NU, MU = 12.25e6, 0.45, 0.3
 

@@ -7,8 +7,8 @@ pytest.importorskip("gmsh")
 
 from pigfem.core.disk import get_disk
 from pigfem.core.errors import InputError
-from pigfem.core.materials import Hencky, StVenantKirchhoff
-from pigfem.fem.disk.tip import DiskModel, TipLoad, default_mooney_rivlin
+from pigfem.core.materials import Hencky, StVenantKirchhoff, default_mooney_rivlin
+from pigfem.fem.disk.tip import DiskModel, TipLoad
 from pigfem.studies.efit import EFit, fit_linear_E, linear_material
 
 NU = 0.45

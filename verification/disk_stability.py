@@ -68,8 +68,7 @@ def _sweep(disk, material, mu, oversizes, size_t):
 def entries(level: str):
     """(label, thunk) of every stability entry at a level."""
     from pigfem.core.disk import get_disk
-    from pigfem.core.materials import Hencky, StVenantKirchhoff
-    from pigfem.fem.disk.tip import default_mooney_rivlin
+    from pigfem.core.materials import Hencky, StVenantKirchhoff, default_mooney_rivlin
 
     h = SIZE_T[level]
     ov = OVERSIZES[level]

@@ -4,7 +4,7 @@ Thesis Ch. 3.2.1, Fig. 3.7 (clamping 53.25 / 62.28 / 76 %, oversize to 7 % and t
 Fig. 3.8 (thickness 13 / 15 / 20 mm at 53.25 %): the "linear" material (E = 12.25 MPa,
 nu = 0.45) in both large-deformation forms (St.Venant-Kirchhoff and Hencky; the thesis does
 not say which its ADINA model used) against pigfem's assumed Mooney-Rivlin material (the
-thesis's constants are unpublished; see :func:`pigfem.fem.disk.tip.default_mooney_rivlin`).
+thesis's constants are unpublished; see :func:`pigfem.core.materials.default_mooney_rivlin`).
 
 Checks (pigfem's own expectations): Fcirc increases with oversize; at small oversize (rim
 centre displacement, where the strains are small) every form approaches the Mooney-Rivlin
@@ -67,7 +67,7 @@ def _disk(name, t):
 
 
 def _materials(forms):
-    from pigfem.fem.disk.tip import default_mooney_rivlin
+    from pigfem.core.materials import default_mooney_rivlin
     from pigfem.studies.efit import linear_material
 
     mats = {f: linear_material(f, E, NU) for f in forms}

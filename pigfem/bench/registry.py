@@ -54,7 +54,8 @@ def bench_disk(repeat: int = 3) -> dict:
     """One Fcirc-oversize curve (0.5-7 %, Mooney-Rivlin, default mesh), and its baseline:
     the same curve measured at the load point (no outermost-point corrections)."""
     from pigfem.core.disk import get_disk
-    from pigfem.fem.disk.tip import DiskModel, TipLoad, default_mooney_rivlin
+    from pigfem.core.materials import default_mooney_rivlin
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     disk = get_disk("bh-53")
     ov = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]

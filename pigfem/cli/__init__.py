@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 
 from pigfem.cli import analytical, bem, ehl, fem, flow, sweep, verify
@@ -18,6 +19,13 @@ from pigfem.cli.common import _Parser
 from pigfem.core.errors import InputError, PigfemError
 
 __all__ = ["build_parser", "main"]
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings to users as one line, without the source location."""
+    kind = "deprecated" if issubclass(category, FutureWarning) else category.__name__
+    print(f"pigfem: {kind}: {message}", file=sys.stderr)
+
 
 _REGISTRY: list[Callable] = [
     verify.add_verify,
@@ -59,7 +67,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        with warnings.catch_warnings():
+            warnings.showwarning = _one_line_warning
+            return int(args.func(args) or 0)
     except PigfemError as exc:
         kind = "input error" if isinstance(exc, InputError) else type(exc).__name__
         print(f"pigfem: {kind}: {exc}", file=sys.stderr)

@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from pigfem.cli.common import add_disk_flags, disk_from_args, emit, format_table
-from pigfem.core.errors import InputError
+from pigfem.cli.common import add_disk_flags, disk_from_args, emit, format_table, young_from_args
 
 __all__ = ["add_shore", "add_wall_force", "run_shore", "run_wall_force"]
 
@@ -31,14 +30,9 @@ def add_wall_force(sub) -> None:
 
 def run_wall_force(args) -> int:
     from pigfem.analytical.wall import wall_force
-    from pigfem.core.disk import get_disk_spec
 
     disk = disk_from_args(args)
-    E = args.E
-    if E is None:
-        if args.disk is None:
-            raise InputError("give --E (Young's modulus in Pa) when no --disk is named")
-        E = get_disk_spec(args.disk).E_fit
+    E = young_from_args(args, "analytical")
     res = wall_force(
         disk,
         args.oversize,

@@ -9,7 +9,15 @@ from collections.abc import Callable, Sequence
 
 from pigfem.core.errors import InputError
 
-__all__ = ["add_disk_flags", "disk_from_args", "emit", "format_table", "positive"]
+__all__ = [
+    "add_disk_flags",
+    "add_material_flags",
+    "disk_from_args",
+    "emit",
+    "format_table",
+    "positive",
+    "young_from_args",
+]
 
 
 def emit(args: argparse.Namespace, payload: dict, table: Callable[[], str]) -> None:
@@ -76,22 +84,41 @@ def add_disk_flags(p: argparse.ArgumentParser) -> None:
 
 
 def disk_from_args(args):
-    """The :class:`~pigfem.core.disk.SealingDisk` named by ``--disk`` and the geometry flags."""
-    from pigfem.core.disk import SealingDisk, get_disk
+    """The :class:`~pigfem.core.disk.SealingDisk` named by ``--disk`` and the geometry flags
+    (through :func:`pigfem.core.inputs.disk_from`, as every front end)."""
+    from pigfem.core.inputs import disk_from
 
-    over = {
-        "rs": args.rs,
-        "ri": args.ri,
-        "t": args.thickness,
-        "clamping": args.clamping,
-        "chamfer": args.chamfer,
-    }
-    if args.disk is not None:
-        return get_disk(args.disk, **over)
-    missing = [k for k in ("rs", "ri", "t", "clamping") if over[k] is None]
-    if missing:
+    flags = {"rs": "--rs", "ri": "--ri", "t": "--thickness", "clamping": "--clamping"}
+    over = {"rs": args.rs, "ri": args.ri, "t": args.thickness, "clamping": args.clamping}
+    missing = [flags[k] for k, v in over.items() if v is None]
+    if args.disk is None and missing:
         raise InputError(
             f"give --disk NAME or all of --rs --ri --thickness --clamping "
             f"(missing: {', '.join(missing)})"
         )
-    return SealingDisk(**{k: v for k, v in over.items() if v is not None})
+    return disk_from(args.disk, chamfer=args.chamfer, **over)
+
+
+def add_material_flags(p: argparse.ArgumentParser, choices=None) -> None:
+    """``--material`` with the one default and spelling of :mod:`pigfem.core.inputs`."""
+    from pigfem.core.inputs import DEFAULT_MATERIAL, MATERIAL_ALIASES, MATERIALS
+
+    names = tuple(MATERIALS if choices is None else choices)
+    aliases = tuple(a for a, m in MATERIAL_ALIASES.items() if m in names)
+    p.add_argument(
+        "--material",
+        default=DEFAULT_MATERIAL,
+        choices=names + aliases,
+        metavar="{" + ",".join(names) + "}",
+        help=f"disk material (default {DEFAULT_MATERIAL})",
+    )
+
+
+def young_from_args(args, model: str) -> float:
+    """``--E``, else the default of ``model``'s family
+    (:func:`pigfem.core.inputs.young_modulus`)."""
+    from pigfem.core.inputs import young_modulus
+
+    if args.E is None and model == "analytical" and getattr(args, "disk", None) is None:
+        raise InputError("give --E (Young's modulus in Pa) when no --disk is named")
+    return young_modulus(E=args.E, disk=getattr(args, "disk", None), model=model)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pigfem.cli.common import emit, format_table, positive
+from pigfem.cli.common import emit, format_table, positive, young_from_args
 from pigfem.core.errors import InputError
 
 __all__ = ["add_ehl", "add_stribeck", "run_ehl", "run_stribeck"]
@@ -41,7 +41,12 @@ def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
         default=None,
         help="chamfer length [m] (0.005; the disk's with --from-wall-force)",
     )
-    g.add_argument("--E", type=positive("--E"), default=12.25e6, help="Young's modulus [Pa]")
+    g.add_argument(
+        "--E",
+        type=positive("--E"),
+        default=None,
+        help="Young's modulus [Pa] (default 12.25 MPa, the thesis's disk material)",
+    )
     g.add_argument("--nu", type=float, default=0.45, help="Poisson's ratio [-]")
     g.add_argument("--ks", type=positive("--ks"), default=0.0115, help="GW number Ks [-]")
     g.add_argument(
@@ -56,6 +61,7 @@ def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
 def _ehl_params(args):
     from pigfem.lubrication import EHLParams
 
+    args.E = young_from_args(args, "ehl")
     kw = {
         "E": args.E,
         "nu": args.nu,

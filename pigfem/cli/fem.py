@@ -4,7 +4,16 @@ from __future__ import annotations
 
 import sys
 
-from pigfem.cli.common import _Parser, add_disk_flags, disk_from_args, emit, format_table, positive
+from pigfem.cli.common import (
+    _Parser,
+    add_disk_flags,
+    add_material_flags,
+    disk_from_args,
+    emit,
+    format_table,
+    positive,
+    young_from_args,
+)
 from pigfem.core.errors import InputError
 
 __all__ = [
@@ -136,14 +145,15 @@ def add_disk(sub) -> None:
         help="increasing oversizes [%%]",
     )
     p.add_argument("--mu", type=float, default=0.3, help="friction coefficient [-]")
-    p.add_argument(
-        "--material",
-        default="svk",
-        choices=("svk", "hencky", "neo-hooke", "mooney-rivlin", "linear"),
-    )
+    add_material_flags(p)
     p.add_argument("--C10", type=float, help="Mooney-Rivlin C10 [Pa] (with --C01)")
     p.add_argument("--C01", type=float, help="Mooney-Rivlin C01 [Pa]")
-    p.add_argument("--E", type=positive("--E"), default=12.25e6, help="Young's modulus [Pa]")
+    p.add_argument(
+        "--E",
+        type=positive("--E"),
+        default=None,
+        help="Young's modulus [Pa] (default 12.25 MPa, the thesis's disk material)",
+    )
     p.add_argument("--nu", type=float, default=0.45, help="Poisson's ratio [-]")
     p.add_argument(
         "--load",
@@ -165,13 +175,15 @@ def add_disk(sub) -> None:
 
 
 def _disk_material(args):
-    from pigfem.core.materials import LinearElastic, MooneyRivlin, material_by_name
+    from pigfem.core.inputs import material_from, material_name
 
-    if args.C10 is not None or args.C01 is not None:
-        if args.material != "mooney-rivlin" or args.C10 is None or args.C01 is None:
-            raise InputError("--C10 and --C01 go together, with --material mooney-rivlin")
-        return MooneyRivlin(args.C10, args.C01, LinearElastic(args.E, args.nu).bulk_modulus)
-    return material_by_name(args.material, args.E, args.nu)
+    args.material = material_name(args.material)
+    if (args.C10 is None) != (args.C01 is None) or (
+        args.C10 is not None and args.material != "mooney-rivlin"
+    ):
+        raise InputError("--C10 and --C01 go together, with --material mooney-rivlin")
+    E = young_from_args(args, "fem")
+    return material_from(args.material, E, args.nu, C10=args.C10, C01=args.C01)
 
 
 def run_disk(args) -> int:
@@ -273,9 +285,7 @@ def _write_states(model, sw, out):
 
 def add_correction(sub) -> None:
     p = sub.add_parser("correction", help="derive the FEM / analytical correction factor")
-    p.add_argument(
-        "--material", default="svk", choices=("svk", "hencky", "neo-hooke", "mooney-rivlin")
-    )
+    add_material_flags(p, choices=("hencky", "svk", "neo-hooke", "mooney-rivlin"))
     p.add_argument(
         "--oversize",
         type=positive("--oversize"),
@@ -291,7 +301,10 @@ def add_correction(sub) -> None:
 
 
 def run_correction(args) -> int:
+    from pigfem.core.inputs import material_name
     from pigfem.studies.correction import correction_study
+
+    args.material = material_name(args.material)
 
     def progress(c):
         if not args.json:

@@ -4,8 +4,14 @@ from __future__ import annotations
 
 import argparse
 
-from pigfem.cli.common import add_disk_flags, disk_from_args, emit, format_table, positive
-from pigfem.core.errors import InputError
+from pigfem.cli.common import (
+    add_disk_flags,
+    disk_from_args,
+    emit,
+    format_table,
+    positive,
+    young_from_args,
+)
 
 __all__ = ["add_bypass", "add_pig", "run_bypass", "run_pig"]
 
@@ -111,44 +117,23 @@ def add_pig(sub) -> None:
 
 
 def run_pig(args) -> int:
-    from pigfem.core.disk import get_disk_spec
-    from pigfem.flow.balance import PigDesign, resolve_oversize
-    from pigfem.flow.pressure_drop import Fluid
-    from pigfem.studies.pig import ehl_friction, pig_balance
+    from pigfem.studies.pig import BYPASS_FIELDS, pig_from_inputs
 
-    disk = disk_from_args(args)
-    E = args.E
-    if E is None:
-        if args.disk is None:
-            raise InputError("give --E (Young's modulus in Pa) when no --disk is named")
-        E = get_disk_spec(args.disk).E_fit
-    oversize = resolve_oversize(disk, args.oversize, args.pipe_diameter)
-    design = PigDesign(
-        disk,
+    design, bal = pig_from_inputs(
+        disk_from_args(args),
         args.disks,
-        oversize,
-        E=E,
+        E=young_from_args(args, "analytical"),
+        oversize_pct=args.oversize,
+        pipe_diameter=args.pipe_diameter,
         nu=args.nu,
         correction=args.correction,
-        bypass_diameter=args.bypass_diameter,
-        bypass_length=args.bypass_length,
-        roughness=args.roughness,
-        deflector_diameter=args.deflector_diameter,
-        deflector_gap=args.deflector_gap,
-    )
-    fluid = Fluid(rho=args.density, viscosity=args.viscosity)
-    ehl = (
-        ehl_friction(args.viscosity, disk=disk, E=E * args.correction, nu=args.nu)
-        if args.ehl
-        else None
-    )
-    bal = pig_balance(
-        design,
         mu=args.mu,
-        ehl=ehl,
+        ehl=args.ehl,
         mixture_velocity=args.mixture_velocity,
-        fluid=fluid,
+        density=args.density,
+        viscosity=args.viscosity,
         friction_on=args.friction_on,
+        **{k: getattr(args, k) for k in BYPASS_FIELDS},
     )
     payload = bal.to_dict()
     if args.mixture_velocity is None:

@@ -23,7 +23,6 @@ from pigfem.core.materials import (
     MooneyRivlin,
     NeoHooke,
     StVenantKirchhoff,
-    material_by_name,
     shore_to_E_bs,
     shore_to_E_gent,
 )
@@ -49,7 +48,6 @@ __all__ = [
     "fwall_total",
     "get_disk",
     "get_disk_spec",
-    "material_by_name",
     "mu_from_forces",
     "shore_to_E_bs",
     "shore_to_E_gent",

@@ -14,6 +14,7 @@ from importlib import resources
 import numpy as np
 from scipy import linalg, special
 
+from pigfem.core.constants import E_THESIS, NU_THESIS
 from pigfem.core.errors import InputError
 
 __all__ = [
@@ -26,7 +27,6 @@ __all__ = [
     "default_mooney_rivlin",
     "fit_mooney_rivlin",
     "load_treloar",
-    "material_by_name",
     "mooney_rivlin_uniaxial",
     "shore_from_E_bs",
     "shore_to_E_bs",
@@ -251,7 +251,7 @@ class MooneyRivlin:
 MR_RATIO = 0.25
 
 
-def default_mooney_rivlin(E: float = 12.25e6, nu: float = 0.45, ratio: float = MR_RATIO):
+def default_mooney_rivlin(E: float = E_THESIS, nu: float = NU_THESIS, ratio: float = MR_RATIO):
     """pigfem's assumed Mooney-Rivlin disk material (the thesis's constants are unpublished).
 
     Parameters
@@ -271,35 +271,6 @@ def default_mooney_rivlin(E: float = 12.25e6, nu: float = 0.45, ratio: float = M
     :func:`fit_mooney_rivlin`.
     """
     return MooneyRivlin.from_small_strain(E, nu, ratio)
-
-
-#: material names of the CLI and the studies
-MATERIAL_NAMES = ("svk", "hencky", "linear", "neo-hooke", "mooney-rivlin")
-
-
-def material_by_name(name: str, E: float = 12.25e6, nu: float = 0.45):
-    """A material from its short name and small-strain moduli.
-
-    Parameters
-    ----------
-    name : {"svk", "hencky", "linear", "neo-hooke", "mooney-rivlin"}
-        St.Venant-Kirchhoff, Hencky, small-strain Hooke, neo-Hooke with the same moduli, or
-        pigfem's assumed Mooney-Rivlin (:func:`default_mooney_rivlin`).
-    E : float
-        Young's modulus [Pa].
-    nu : float
-        Poisson's ratio [-].
-    """
-    makers = {
-        "svk": lambda: StVenantKirchhoff(E, nu),
-        "hencky": lambda: Hencky(E, nu),
-        "linear": lambda: LinearElastic(E, nu),
-        "neo-hooke": lambda: NeoHooke.from_E_nu(E, nu),
-        "mooney-rivlin": lambda: default_mooney_rivlin(E, nu),
-    }
-    if name not in makers:
-        raise InputError(f"material must be one of {', '.join(MATERIAL_NAMES)}, got {name!r}")
-    return makers[name]()
 
 
 # ---------------------------------------------------------------- Shore A hardness

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from pigfem.core.errors import InputError
+from pigfem.core.inputs import DEFAULT_MATERIAL
 from pigfem.verify.discovery import source_digest
 
 __all__ = ["SCENES", "Scene", "render_scene", "scene_data"]
@@ -37,13 +38,13 @@ class Scene:
 
 
 # ---------------------------------------------------------------- data functions
-def _disk_data(disk="bh-53", oversize_pct=6.0, material="svk", mu=0.3):
+def _disk_data(disk="bh-53", oversize_pct=6.0, material=DEFAULT_MATERIAL, mu=0.3):
     from pigfem.core.disk import get_disk
-    from pigfem.core.materials import material_by_name
+    from pigfem.core.inputs import material_from
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     d = get_disk(disk)
-    model = DiskModel(d, material_by_name(material), TipLoad(mu))
+    model = DiskModel(d, material_from(material), TipLoad(mu))
     sw = model.sweep([float(oversize_pct)], keep_states=True)
     x = sw.states[-1]
     mesh = model.problem.mesh
@@ -57,13 +58,15 @@ def _disk_data(disk="bh-53", oversize_pct=6.0, material="svk", mu=0.3):
     }
 
 
-def _shapes_data(disk="bh-53", oversizes=(1.0, 2.0, 3.0, 4.0, 5.0, 6.0), material="svk", mu=0.3):
+def _shapes_data(
+    disk="bh-53", oversizes=(1.0, 2.0, 3.0, 4.0, 5.0, 6.0), material=DEFAULT_MATERIAL, mu=0.3
+):
     from pigfem.core.disk import get_disk
-    from pigfem.core.materials import material_by_name
+    from pigfem.core.inputs import material_from
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     d = get_disk(disk)
-    model = DiskModel(d, material_by_name(material), TipLoad(mu))
+    model = DiskModel(d, material_from(material), TipLoad(mu))
     sw = model.sweep(list(oversizes), keep_states=True)
     out = {"oversizes": np.array([p.oversize_pct for p in sw.points])}
     for pt, x in zip(sw.points, sw.states, strict=True):

@@ -17,8 +17,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from pigfem.core.constants import E_THESIS, NU_THESIS
 from pigfem.core.errors import InputError
-from pigfem.core.materials import material_by_name
+from pigfem.core.inputs import DEFAULT_MATERIAL, material_from
 
 __all__ = [
     "CASES",
@@ -40,7 +41,7 @@ CASES = (
 )
 OVERSIZES_PCT = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
 #: thesis material of the linear FEM and the analytical model
-E_LINEAR, NU_LINEAR, MU = 12.25e6, 0.45, 0.3
+E_LINEAR, NU_LINEAR, MU = E_THESIS, NU_THESIS, 0.3
 #: a factor counts as constant when every pointwise ratio lies within this band of it:
 #: about the accuracy with which the thesis's Fig. 3.9/3.10 can be read
 CONSTANT_BAND = 0.05
@@ -99,7 +100,7 @@ class CorrectionStudy:
 def run_case(
     clamping: float,
     thickness: float,
-    material: str = "svk",
+    material: str = DEFAULT_MATERIAL,
     oversizes_pct: Sequence[float] = OVERSIZES_PCT,
     size: float | None = None,
     measure: str = "outermost",
@@ -113,7 +114,7 @@ def run_case(
     thickness : float
         ``t`` [m].
     material : str
-        See :func:`pigfem.core.materials.material_by_name`.
+        See :func:`pigfem.core.inputs.material_from`.
     oversizes_pct : sequence of float
         Target oversizes [%].
     size : float, optional
@@ -127,7 +128,7 @@ def run_case(
 
     t0 = time.perf_counter()
     disk = get_disk("bh-53", clamping=clamping, t=thickness)
-    model = DiskModel(disk, material_by_name(material), TipLoad(MU), size=size)
+    model = DiskModel(disk, material_from(material), TipLoad(MU), size=size)
     sw = model.sweep(oversizes_pct, measure=measure, partial=True)
     ov = sw.column("oversize_pct")
     if ov.size:
@@ -154,7 +155,7 @@ def _run(args):
 
 
 def correction_study(
-    material: str = "svk",
+    material: str = DEFAULT_MATERIAL,
     *,
     cases=CASES,
     oversizes_pct=OVERSIZES_PCT,
@@ -168,7 +169,7 @@ def correction_study(
     Parameters
     ----------
     material : str
-        FEM material (:func:`pigfem.core.materials.material_by_name`); the thesis's
+        FEM material (:func:`pigfem.core.inputs.material_from`); the thesis's
         "linear material".
     cases : sequence of (clamping, thickness)
         Disks to run (default :data:`CASES`).
@@ -192,7 +193,7 @@ def correction_study(
 
     and it is called constant when every ratio lies within :data:`CONSTANT_BAND` of C.
     """
-    material_by_name(material)  # validate before any work
+    material_from(material)  # validate before any work
     t0 = time.perf_counter()
     jobs = [(c, t, material, tuple(oversizes_pct), size, measure) for c, t in cases]
     if executor is None:

@@ -69,11 +69,11 @@ def linear_material(form: str, E: float, nu: float):
     nu : float
         Poisson's ratio [-].
     """
-    from pigfem.core.materials import material_by_name
+    from pigfem.core.inputs import material_from
 
     if form not in ("svk", "hencky"):
         raise InputError(f"form must be 'svk' or 'hencky', got {form!r}")
-    return material_by_name(form, E, nu)
+    return material_from(form, E, nu)
 
 
 def fit_linear_E(

@@ -18,20 +18,38 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from pigfem.core.constants import NU_THESIS
 from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import ConvergenceError, InputError
-from pigfem.flow.balance import PigDesign, cordell_K, driving_pressure, stuck_bypass_diameter
+from pigfem.flow.balance import (
+    PigDesign,
+    cordell_K,
+    driving_pressure,
+    resolve_oversize,
+    stuck_bypass_diameter,
+)
 from pigfem.flow.pig_speed import BypassState, bypass_pig_velocity
 from pigfem.flow.pressure_drop import WATER, Fluid
 
 __all__ = [
+    "BYPASS_FIELDS",
     "EHL_MAX_ITER",
     "EHL_MU_RTOL",
     "EHL_MU_START",
     "PigBalance",
     "ehl_friction",
     "pig_balance",
+    "pig_from_inputs",
 ]
+
+#: the bypass and deflector fields of :class:`~pigfem.flow.balance.PigDesign`
+BYPASS_FIELDS = (
+    "bypass_diameter",
+    "bypass_length",
+    "roughness",
+    "deflector_diameter",
+    "deflector_gap",
+)
 
 #: the EHL friction iteration stops when mu changes by less than this, relative (well below
 #: any accuracy of the friction models, above the EHL solver's own tolerance)
@@ -293,3 +311,78 @@ def pig_balance(
         stuck_bypass_diameter=d_stuck,
         ehl_iterations=iterations,
     )
+
+
+def pig_from_inputs(
+    disk: SealingDisk,
+    n_disks: int,
+    *,
+    E: float,
+    oversize_pct: float | None = None,
+    pipe_diameter: float | None = None,
+    nu: float = NU_THESIS,
+    correction: float = 1.0,
+    mu: float | None = None,
+    ehl: bool = False,
+    mixture_velocity: float | None = None,
+    density: float = WATER.rho,
+    viscosity: float = WATER.viscosity,
+    friction_on: str = "bypass",
+    **bypass: float | None,
+) -> tuple[PigDesign, PigBalance]:
+    """A pig from flat inputs and its balance: what ``pigfem pig`` and the ``pig`` sweep run.
+
+    Parameters
+    ----------
+    disk : SealingDisk
+        Sealing disk geometry [m].
+    n_disks : int
+        Number of sealing disks N.
+    E : float
+        Young's modulus of the wall force model [Pa] (see :mod:`pigfem.core.inputs`).
+    oversize_pct, pipe_diameter : float, optional
+        Oversize [%] or pipe inner diameter [m] (both: they must agree).
+    nu : float
+        Poisson's ratio [-].
+    correction : float
+        Wall force correction [-]; the EHL model sees ``E correction``.
+    mu : float, optional
+        Fixed friction coefficient [-]; exactly one of ``mu`` and ``ehl``.
+    ehl : bool
+        Friction from the Winkler-EHL model at the pig speed (needs ``mixture_velocity``).
+    mixture_velocity : float, optional
+        Fluid mixture velocity [m/s].
+    density, viscosity : float
+        Pipeline fluid [kg/m^3], [Pa s] (water by default).
+    friction_on : {"bypass", "pipe"}
+        Friction length basis of the bypass loss.
+    **bypass
+        Fields of :data:`BYPASS_FIELDS` [m]; ``None`` takes the design's default.
+
+    Returns
+    -------
+    (PigDesign, PigBalance)
+
+    Examples
+    --------
+    >>> from pigfem.core import get_disk
+    >>> design, bal = pig_from_inputs(get_disk("bh-53"), 4, E=17.76e6, oversize_pct=2.0, mu=0.3)
+    >>> bal.dp_drive > 0
+    True
+    """
+    unknown = sorted(set(bypass) - set(BYPASS_FIELDS))
+    if unknown:
+        raise InputError(f"a pig has no field {unknown[0]!r} (bypass: {', '.join(BYPASS_FIELDS)})")
+    oversize = resolve_oversize(disk, oversize_pct, pipe_diameter)
+    given = {k: v for k, v in bypass.items() if v is not None}
+    design = PigDesign(disk, n_disks, oversize, E=E, nu=nu, correction=correction, **given)
+    friction = ehl_friction(viscosity, disk=disk, E=E * correction, nu=nu) if ehl else None
+    bal = pig_balance(
+        design,
+        mu=None if ehl else mu,
+        ehl=friction,
+        mixture_velocity=mixture_velocity,
+        fluid=Fluid(rho=density, viscosity=viscosity),
+        friction_on=friction_on,
+    )
+    return design, bal

@@ -8,13 +8,15 @@ sweep records those per point. The spec format that uses them is in :mod:`pigfem
 
 from __future__ import annotations
 
-import importlib
 import inspect
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
+from pigfem.core.constants import NU_THESIS
 from pigfem.core.errors import InputError, PigfemError
+from pigfem.core.inputs import DEFAULT_MATERIAL, MATERIAL_ALIASES, MATERIALS, material_name
+from pigfem.core.materials import MR_RATIO
 
 __all__ = [
     "MODELS",
@@ -53,37 +55,22 @@ def _outs(text: str) -> dict:
 
 
 _DISK = _decl("disk:s rs:f ri:f t:f clamping:f chamfer:f")
-_ELASTIC = _decl("E:f shore:f nu:f=0.45")
+_ELASTIC = _decl(f"E:f shore:f nu:f={NU_THESIS}")
 
 
 def _disk(p: Mapping):
-    """The :class:`~pigfem.core.disk.SealingDisk` of a point: a named disk with overrides or all
-    four geometry parameters."""
-    from pigfem.core.disk import SealingDisk, get_disk
+    """The disk of a point (:func:`pigfem.core.inputs.disk_from`)."""
+    from pigfem.core.inputs import disk_from
 
     geom = {k: p.get(k) for k in ("rs", "ri", "t", "clamping", "chamfer")}
-    if p.get("disk") is not None:
-        return get_disk(p["disk"], **geom)
-    missing = [k for k in ("rs", "ri", "t", "clamping") if geom[k] is None]
-    if missing:
-        raise InputError(f"give disk = NAME or all of rs, ri, t, clamping (missing {missing})")
-    return SealingDisk(**{k: v for k, v in geom.items() if v is not None})
+    return disk_from(p.get("disk"), **geom)
 
 
-def _young(p: Mapping) -> float:
-    """Young's modulus [Pa]: ``E``, else Gent's Shore A relation, else the named disk's E_fit."""
-    from pigfem.core.disk import get_disk_spec
-    from pigfem.core.materials import shore_to_E_gent
+def _young(p: Mapping, model: str) -> float:
+    """Young's modulus [Pa] of a point (:func:`pigfem.core.inputs.young_modulus`)."""
+    from pigfem.core.inputs import young_modulus
 
-    if p.get("E") is not None and p.get("shore") is not None:
-        raise InputError("give E or shore, not both")
-    if p.get("E") is not None:
-        return float(p["E"])
-    if p.get("shore") is not None:
-        return float(shore_to_E_gent(p["shore"]))
-    if p.get("disk") is not None:
-        return get_disk_spec(p["disk"]).E_fit
-    raise InputError("give E [Pa] or shore (Shore A) when no named disk gives E_fit")
+    return young_modulus(E=p.get("E"), shore=p.get("shore"), disk=p.get("disk"), model=model)
 
 
 # ---------------------------------------------------------------- point functions
@@ -113,7 +100,7 @@ def analytical_point(p: Mapping) -> dict:
     from pigfem.analytical.wall import wall_force
 
     opts = {k: p[k] for k in ("nu", "mu", "dp", "moving", "correction")}
-    res = wall_force(_disk(p), float(p["oversize_pct"]), E=_young(p), **opts)
+    res = wall_force(_disk(p), float(p["oversize_pct"]), E=_young(p, "analytical"), **opts)
     return {k: getattr(res, k) for k in MODELS["analytical"].outputs}
 
 
@@ -139,24 +126,12 @@ def pig_point(p: Mapping) -> dict:
     -----
     Thesis Eq. 2.7-2.8: :math:`\\Delta P \\pi D^2/4 = N F_{friction} \\pi D`.
     """
-    from pigfem.flow.balance import PigDesign, resolve_oversize
-    from pigfem.flow.pressure_drop import Fluid
-    from pigfem.studies.pig import ehl_friction, pig_balance
+    from pigfem.studies.pig import BYPASS_FIELDS, pig_from_inputs
 
-    disk = _disk(p)
-    E = _young(p)
-    over = resolve_oversize(disk, p["oversize_pct"], p["pipe_diameter"])
-    design = PigDesign(disk, p["n_disks"], over, E=E, **{k: p[k] for k in _PIG_DESIGN})
-    ehl = None
-    if p["ehl"]:
-        ehl = ehl_friction(p["viscosity"], disk=disk, E=E * p["correction"], nu=p["nu"])
-    bal = pig_balance(
-        design,
-        mu=None if p["ehl"] else p["mu"],
-        ehl=ehl,
-        mixture_velocity=p["mixture_velocity"],
-        fluid=Fluid(rho=p["density"], viscosity=p["viscosity"]),
-        friction_on=p["friction_on"],
+    keys = ("oversize_pct", "pipe_diameter", "nu", "correction", "mu", "ehl", "mixture_velocity")
+    keys += ("density", "viscosity", "friction_on", *BYPASS_FIELDS)
+    _, bal = pig_from_inputs(
+        _disk(p), p["n_disks"], E=_young(p, "analytical"), **{k: p[k] for k in keys}
     )
     out = bal.to_dict()
     return {k: out[k] for k in _PIG_OUT}
@@ -186,26 +161,21 @@ def ehl_point(p: Mapping) -> dict:
 
     .. math:: P_t(h) - P_a(h) - P_f(h) = 0, \\qquad \\mu = F / F_{wall}
     """
-    try:
-        ehl = importlib.import_module("pigfem.lubrication.ehl")
-        solve_ehl, params_cls = ehl.solve_ehl, ehl.EHLParams
-    except (ImportError, AttributeError) as exc:
-        raise InputError(
-            f"the ehl model needs pigfem.lubrication.ehl (solve_ehl, EHLParams): {exc}"
-        ) from None
-    known = set(params_cls.__dataclass_fields__)
-    kw = {k: p[k] for k in _EHL_PASS if p.get(k) is not None and k in known}
+    from pigfem.lubrication.ehl import solve_ehl
+    from pigfem.lubrication.footprint import EHLParams
+
+    kw = {k: p[k] for k in _EHL_PASS if p.get(k) is not None}
     if p.get("shore") is not None:
-        kw["E"] = _young(p)
+        kw["E"] = _young(p, "ehl")
     if p.get("oversize_pct") is not None:
         from pigfem.analytical.wall import wall_force
 
         disk = _disk(p)
-        kw["E"] = _young(p)
+        kw["E"] = _young(p, "ehl")
         wall = wall_force(disk, float(p["oversize_pct"]), E=kw["E"], nu=p["nu"], mu=p["mu_dry"])
         kw.update(fwall=wall.fwall, beta=wall.beta)
         kw.setdefault("chamfer", disk.chamfer)
-    sol = solve_ehl(params_cls(**kw), p["speed"], n_nodes=p["n_nodes"])
+    sol = solve_ehl(EHLParams(**kw), p["speed"], n_nodes=p["n_nodes"])
     s = sol.summary()
     out = {k: s[k] for k in _EHL_OUT if k in s}
     out.update(fwall=sol.params.fwall, beta=sol.params.beta)
@@ -213,28 +183,19 @@ def ehl_point(p: Mapping) -> dict:
 
 
 def _fem_model(p: Mapping, kind: str):
-    """The ``DiskModel`` of a point (meshed and assembled; the oversize is not used)."""
-    module, model_name, load_name = (
-        ("pigfem.fem.disk.tip", "DiskModel", "TipLoad")
-        if kind == "tip"
-        else ("pigfem.fem.disk.pipe", "PipeContactModel", "PipeContact")
-    )
-    try:
-        fem = importlib.import_module(module)
-        disk_model = getattr(fem, model_name)
-        load_cls = getattr(fem, load_name)
-    except (ImportError, AttributeError) as exc:
-        raise InputError(
-            f"the fem-{kind} model needs {module}.{model_name}, which is not available ({exc})"
-        ) from None
-    from pigfem.core import materials as mat
+    """The disk model of a point (meshed and assembled; the oversize is not used)."""
+    from pigfem.core.inputs import material_from
 
-    E, nu = _young(p), p["nu"]
-    name = p["material"]
-    if name == "mooney-rivlin":
-        material = mat.MooneyRivlin.from_small_strain(E, nu, p["mr_ratio"])
-    else:  # one registry of material names; "stvk" is this spec format's spelling of svk
-        material = mat.material_by_name({"stvk": "svk"}.get(name, name), E, nu)
+    if kind == "tip":
+        from pigfem.fem.disk.tip import DiskModel as disk_model
+        from pigfem.fem.disk.tip import TipLoad as load_cls
+    else:
+        from pigfem.fem.disk.pipe import PipeContact as load_cls
+        from pigfem.fem.disk.pipe import PipeContactModel as disk_model
+    E = _young(p, "fem")
+    # an old spelling was reported once when the spec was read (Model.complete)
+    name = MATERIAL_ALIASES.get(p["material"], p["material"])
+    material = material_from(name, E, p["nu"], mr_ratio=p["mr_ratio"])
     options = {
         "mu": p["mu"],
         "patch": p["patch"],
@@ -289,7 +250,7 @@ def fem_tip_point(p: Mapping) -> dict:
     ----------
     p : mapping
         Disk and elastic parameters as :func:`analytical_point`, ``oversize_pct`` [%],
-        ``material`` (``linear``, ``stvk``, ``hencky``, ``neo-hooke``, ``mooney-rivlin``
+        ``material`` (``hencky``, ``svk``, ``neo-hooke``, ``mooney-rivlin``, ``linear``
         with ``mr_ratio = C01/C10``), ``mu`` [-], ``patch`` (``rim``, ``corner``),
         ``mesh_size`` [m], ``refine``, ``formulation`` (``displacement``, ``mixed``);
         unset ones take the defaults of ``DiskModel`` and its load.
@@ -340,15 +301,6 @@ _PIG_OUT = _outs(
     "pipe_diameter:f mu:f fwall:f ffriction_per_disk:f dp_drive:f fwall_unloaded:f "
     "dp_drive_unloaded:f cordell_K:f pig_velocity:f stuck:b dp_pig:f stuck_bypass_diameter:f "
     "ehl_iterations:i"
-)
-_PIG_DESIGN = (
-    "nu",
-    "correction",
-    "bypass_diameter",
-    "bypass_length",
-    "roughness",
-    "deflector_diameter",
-    "deflector_gap",
 )
 _EHL_PASS = ("fwall", "beta", "chamfer", "E", "nu", "Ks", "sigma", "mu_dry", "eta", "dp")
 _EHL_OUT = _outs(
@@ -414,6 +366,8 @@ class Model:
             out[name] = None if v is None else _check_type(name, v, typ)
             if name in self.choices and v is not None and v not in self.choices[name]:
                 raise InputError(f"{name} must be one of {self.choices[name]}, got {v!r}")
+            if name == "material" and v in MATERIAL_ALIASES:
+                material_name(v)  # the deprecation message; the value stays for resume keys
         for group in self.requires:
             if all(out.get(k) is None for k in group):
                 raise InputError(f"model {self.name!r} needs {' or '.join(group)}")
@@ -436,12 +390,13 @@ _FEM_PARAMS = {
     **_DISK,
     **_ELASTIC,
     **_decl(
-        "oversize_pct:f material:s=hencky mr_ratio:f=0.25 mu:f patch:s mesh_size:f "
+        f"oversize_pct:f material:s={DEFAULT_MATERIAL} mr_ratio:f={MR_RATIO} mu:f patch:s "
+        "mesh_size:f "
         "refine:i formulation:s"
     ),
 }
 _FEM_CHOICES = {
-    "material": ("linear", "stvk", "hencky", "neo-hooke", "mooney-rivlin"),
+    "material": (*MATERIALS, *MATERIAL_ALIASES),
     "patch": ("rim", "corner"),
     "formulation": ("displacement", "mixed"),
 }

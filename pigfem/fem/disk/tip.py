@@ -22,9 +22,8 @@ import numpy as np
 from pigfem.core.axisym import R, Z
 from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import ConvergenceError, InputError
-from pigfem.core.materials import default_mooney_rivlin
 
-__all__ = ["DiskFEM", "DiskModel", "DiskPoint", "DiskSweep", "TipLoad", "default_mooney_rivlin"]
+__all__ = ["DiskFEM", "DiskModel", "DiskPoint", "DiskSweep", "TipLoad"]
 
 #: the outermost point must coincide with the pipe radius to this fraction of rs: far below
 #: the thesis's oversize resolution (0.1 %) and far above round-off
