@@ -153,7 +153,7 @@ def tip_deflection(pb: CantileverProblem, model: str = "exact", clamp: str = "fa
     pb : CantileverProblem
     model : {"exact", "bernoulli"}
         Elasticity solution (with ``clamp``) or Bernoulli beam ``P L^3 / (3 E* I)``
-        (THESIS.md Eq. 6.32).
+        (thesis Eq. 6.32).
     clamp : {"face", "axis"}
         See :func:`exact_displacement`.
     """

@@ -1,6 +1,6 @@
 """Hertz line contact, the Winkler contact stiffness K2, and Johnson's approach of a cylinder.
 
-THESIS.md section 4 (thesis App. D.1-D.2): plane strain, force per unit length ``F`` [N/m].
+Thesis App. D.1-D.2: plane strain, force per unit length ``F`` [N/m].
 All functions take scalars or arrays (broadcast) and return floats for scalar input.
 
 Hertz: half-width ``a = sqrt(4 F R / (pi E*))``, peak pressure ``p0 = sqrt(F E* / (pi R))``

@@ -1,6 +1,6 @@
 """Sealing disk geometry, the thesis's disks, and the oversize and force conversions.
 
-THESIS.md section 0 (thesis Ch. 2.1.3, Fig. 3.6, Eq. 4.1-4.2). SI units: lengths in m,
+Thesis Ch. 2.1.3, Fig. 3.6, Eq. 4.1-4.2. SI units: lengths in m,
 ``fwall`` and ``ffriction`` in N per metre of circumference, ``fcirc`` in N/rad, totals in N.
 """
 

@@ -1,8 +1,8 @@
 """Material models: parameters, small-strain moduli, Shore A conversions, Mooney-Rivlin fits.
 
 The classes here hold parameters and their small-strain equivalents only; stresses and
-tangents at quadrature points are evaluated in :mod:`pigfem.fem.constitutive`. THESIS.md
-section 1 (thesis App. B).
+tangents at quadrature points are evaluated in :mod:`pigfem.fem.constitutive`. Thesis
+App. B.
 """
 
 from __future__ import annotations

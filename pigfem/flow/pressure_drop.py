@@ -1,4 +1,4 @@
-"""Pressure drop over a bypass pig (THESIS.md section 8, thesis Ch. 8).
+"""Pressure drop over a bypass pig (thesis Ch. 8).
 
 The bypass of a pig is a short bore of diameter ``d`` and length ``L`` through a pig in a
 pipe (flow tube) of diameter ``D``; a disk bypass pig has a deflector disk of diameter

@@ -30,7 +30,7 @@ __all__ = [
 ]
 
 #: (clamping [-], thickness [m]) of the thesis's study: three clamping rates at 15 mm and
-#: thickness variations at 53.25 % (THESIS.md section 3)
+#: thickness variations at 53.25 % (thesis Ch. 3.2)
 CASES = (
     (0.5325, 0.015),
     (0.6228, 0.015),

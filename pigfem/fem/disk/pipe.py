@@ -65,7 +65,7 @@ class PipeContactModel(DiskFEM):
     Per radian: :math:`F_{circ} = \\sum_a p_a W_a` with the lumped weights
     :math:`W_a = \\int N_a r\\, dS`, :math:`F_{wall} = F_{circ} / r_{pipe}`,
     :math:`F_{friction} = \\mu F_{wall}`, :math:`F_{axial} = 2 \\pi \\mu F_{circ}`
-    (THESIS.md section 0, thesis Eq. 3.1-3.4).
+    (thesis Eq. 3.1-3.4).
     """
 
     def __init__(
