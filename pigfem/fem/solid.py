@@ -1,8 +1,8 @@
 """Solid problems: boundary conditions, loads, rigid couplings, solves and reactions.
 
 A :class:`SolidProblem` is a mesh, a material, a kinematic assumption, a formulation
-(displacement or mixed u/p) and a tuple of conditions (:class:`Fix`, :class:`Couple`,
-:class:`PointLoad`, :class:`Pressure`, :class:`Traction`, :class:`BodyForce`). Every load
+(displacement or mixed u/p) and a tuple of conditions (:mod:`pigfem.fem.conditions`, which
+this module re-exports). Every load
 scales with the load factor; a :class:`Fix` with ``ramp=True`` scales too. Constraints are
 eliminated by a sparse map ``x = T q + d``: fixed DOFs leave ``q``, the DOFs of a rigid
 coupling share one master unknown, so a ring load on the master loads the whole rim and the
@@ -13,12 +13,21 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from scipy import sparse
 
 from pigfem.core.errors import InputError
+from pigfem.fem.conditions import (
+    BodyForce,
+    Couple,
+    Fix,
+    PointLoad,
+    Pressure,
+    Traction,
+    component_index,
+    pair_field,
+)
 from pigfem.fem.constitutive import model_for
 from pigfem.fem.forms import FacetForms, SolidForms, _check_kinematics, l2_error, scatter_vector
 from pigfem.fem.newton import (
@@ -48,83 +57,9 @@ __all__ = [
 
 #: displacement control advances in at most tenths of the target range
 CONTROL_STEPS = StepOptions(initial=0.1, maximum=0.1)
-_COMPONENTS = {0: 0, 1: 1, "r": 0, "z": 1, "x": 0, "y": 1}
 #: floor of the force scale of the residual norm, relative to shear modulus x volume / length:
 #: near a stress-free state rtol x floor is an imbalance of 1e-12 mu, above round-off
 _FORCE_FLOOR = 1e-3
-
-
-def component_index(component) -> int:
-    """Index 0 or 1 of a displacement component given as 0, 1, "r", "z", "x" or "y"."""
-    try:
-        return _COMPONENTS[component]
-    except (KeyError, TypeError):
-        raise InputError(f"component must be one of 0, 1, r, z, x, y; got {component!r}") from None
-
-
-@dataclass(frozen=True)
-class Fix:
-    """Prescribed displacement component [m] on a boundary, at a node or on a coupling.
-
-    Exactly one of ``boundary`` (physical group name or facet indices), ``point`` ((r, z) of a
-    node [m]) or ``coupling`` (name of a :class:`Couple`) selects the DOFs. ``value`` is a
-    number [m] or ``value(x) -> array`` of the DOF coordinates ``x`` (2, n); with
-    ``ramp=True`` it is multiplied by the load factor (displacement-driven loading).
-    """
-
-    component: Any
-    value: float | Callable = 0.0
-    boundary: Any = None
-    point: Sequence[float] | None = None
-    coupling: str | None = None
-    ramp: bool = False
-
-
-@dataclass(frozen=True)
-class Couple:
-    """Rigid coupling of one displacement component over a boundary (one shared unknown)."""
-
-    name: str
-    boundary: Any
-    component: Any
-
-
-@dataclass(frozen=True)
-class PointLoad:
-    """Force on a node or a coupling [N/rad axisymmetric (a ring load), N/m plane strain]."""
-
-    component: Any
-    value: float
-    point: Sequence[float] | None = None
-    coupling: str | None = None
-
-
-@dataclass(frozen=True)
-class Pressure:
-    """Pressure [Pa] on a boundary, acting against the outward normal.
-
-    ``follower=False``: dead load on the reference surface; ``True``: follows the deformed
-    surface (a fluid pressure).
-    """
-
-    boundary: Any
-    value: float
-    follower: bool = False
-
-
-@dataclass(frozen=True)
-class Traction:
-    """Dead traction per reference area [Pa]: a pair ``(t_0, t_1)`` or ``value(x)``."""
-
-    boundary: Any
-    value: Any
-
-
-@dataclass(frozen=True)
-class BodyForce:
-    """Dead body force per reference volume [N/m^3]: a pair or ``value(x) -> (2, ...)``."""
-
-    value: Any
 
 
 @dataclass(frozen=True)
@@ -290,10 +225,14 @@ class SolidProblem:
                 elif isinstance(c, Pressure):
                     self._dead += ff.dead_pressure(float(c.value))
                 else:
-                    t = c.value(ff.x) if callable(c.value) else _pair(c.value, ff.x)
+                    t = c.value(ff.x) if callable(c.value) else pair_field(c.value, ff.x)
                     self._dead += ff.traction(t)
             elif isinstance(c, BodyForce):
-                b = c.value(self.forms.x) if callable(c.value) else _pair(c.value, self.forms.x)
+                b = (
+                    c.value(self.forms.x)
+                    if callable(c.value)
+                    else pair_field(c.value, self.forms.x)
+                )
                 fe = np.einsum("aiEq,iEq,Eq->aE", self._values(), b, self.forms.wdx)
                 self._dead += scatter_vector(self.forms.udofs, fe, n)
             elif not isinstance(c, Couple):
@@ -541,10 +480,3 @@ class SolidProblem:
         if not self.forms.mixed:
             raise InputError("the displacement formulation has no pressure field")
         return solution.x[self.forms.nu :]
-
-
-def _pair(value, x):
-    v = np.asarray(value, dtype=float)
-    if v.shape != (2,):
-        raise InputError(f"a traction/body force needs two components, got {value!r}")
-    return np.broadcast_to(v[:, None, None], (2, *x.shape[1:])) + 0.0 * x

@@ -15,7 +15,7 @@ __all__, __getattr__, __dir__ = lazy_exports(
         "geometry_of": "footprint",
         "graded_mesh": "footprint",
         "RTOL": "ehl",
-        "SCHEMES": "ehl",
+        "SCHEMES": "ehl_system",
         "EHLSolution": "ehl",
         "film_height_mean": "ehl",
         "solve_ehl": "ehl",

@@ -6,10 +6,10 @@ from pigfem.core.lazy import lazy_exports
 __all__, __getattr__, __dir__ = lazy_exports(
     __name__,
     {
-        "DiskFEM": "tip",
+        "DiskFEM": "base",
         "DiskModel": "tip",
-        "DiskPoint": "tip",
-        "DiskSweep": "tip",
+        "DiskPoint": "base",
+        "DiskSweep": "base",
         "TipLoad": "tip",
         "PipeContact": "pipe",
         "PipeContactModel": "pipe",

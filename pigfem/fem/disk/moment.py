@@ -1,11 +1,11 @@
 """The clamped sealing disk under a pure rim moment (the thesis's moment-only check, Ch. 3.2.2).
 
-The disk of :class:`pigfem.fem.disk.tip.DiskModel` (faces between ``ri`` and ``rp`` fixed axially
-only) carries on its rim face a radial traction linear in ``z``, ``t_r = q z / (t/2)``: zero
-net force, a bending couple that puts the front (+z) face in tension, so the rim bends back
-toward -z as under the wall load, without the radial compression the wall adds. The traction
-is dead (fixed direction, per reference area), so its couple on the deformed rim is evaluated
-from the deformed positions of the loaded nodes: that is the moment the disk resists.
+The disk of :class:`pigfem.fem.disk.base.DiskFEM` (faces between ``ri`` and ``rp`` fixed
+axially only) carries on its rim face a radial traction linear in ``z``, ``t_r = q z / (t/2)``:
+zero net force, a bending couple that puts the front (+z) face in tension, so the rim bends
+back toward -z as under the wall load, without the radial compression the wall adds. The
+traction is dead (fixed direction, per reference area), so its couple on the deformed rim is
+evaluated from the deformed positions of the loaded nodes: that is the moment the disk resists.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ import numpy as np
 from pigfem.core.axisym import R, Z
 from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import InputError
+from pigfem.fem.disk.base import DiskFEM
 
 __all__ = ["MomentModel", "MomentPoint", "MomentSweep"]
 
@@ -62,7 +63,7 @@ class MomentSweep:
         return np.array([getattr(p, name) for p in self.points], dtype=float)
 
 
-class MomentModel:
+class MomentModel(DiskFEM):
     """The clamped disk loaded by a pure couple on its rim face (P2, Taylor-Hood for nu > 0.45).
 
     Parameters
@@ -87,6 +88,20 @@ class MomentModel:
 
     and on the deformed rim :math:`M = \\lambda \\sum_i f_{1,r,i} (Z_i + u_{z,i})`, exact for
     the P2 interpolation of the face because the traction has no net force.
+
+    Examples
+    --------
+    A small couple: the rim rotation [rad] is close to Kirchhoff's annular plate
+    (:func:`pigfem.analytical.plate.plate_rotation`), a little softer (transverse shear):
+
+    >>> from pigfem.analytical.plate import plate_rotation
+    >>> from pigfem.core import LinearElastic, get_disk
+    >>> from pigfem.fem.disk import MomentModel
+    >>> disk = get_disk("bh-53")
+    >>> model = MomentModel(disk, LinearElastic(12.25e6, 0.45), size=0.015)
+    >>> point = model.solve([1e-3 * 12.25e6 * model.unit_moment]).points[0]
+    >>> 1.0 < point.beta / plate_rotation(disk, point.moment, 12.25e6, 0.45) < 1.2
+    True
     """
 
     def __init__(
@@ -98,35 +113,16 @@ class MomentModel:
         refine: int = 2,
         formulation: str | None = None,
     ):
-        from pigfem.fem.solid import Fix, SolidProblem, Traction
-        from pigfem.mesh.geometry import disk_mesh
+        from pigfem.fem.solid import Traction
 
         if not isinstance(disk, SealingDisk):
             raise InputError("disk must be a SealingDisk")
-        self.disk, self.material = disk, material
-        self.size = float(size) if size is not None else disk.t / 3.0
-        mesh = disk_mesh(disk, size=self.size, refine=refine).mesh
-        if formulation is None:
-            mu_s, k = material.shear_modulus, material.bulk_modulus
-            nu = 0.5 if not np.isfinite(k) else (3 * k - 2 * mu_s) / (2 * (3 * k + mu_s))
-            formulation = "mixed" if nu > 0.45 + 1e-12 else "displacement"
         half = 0.5 * disk.t
 
         def traction(x):
             return np.stack([x[Z] / half, 0.0 * x[Z]])
 
-        self.problem = SolidProblem(
-            mesh,
-            material,
-            kinematics="axisymmetric",
-            formulation=formulation,
-            order=2,
-            conditions=[
-                Fix("z", 0.0, boundary="clamp_front"),
-                Fix("z", 0.0, boundary="clamp_back"),
-                Traction("rim", traction),
-            ],
-        )
+        self._build(disk, material, size, refine, formulation, [Traction("rim", traction)])
         p = self.problem
         f1, _ = p.external(np.zeros(p.ndofs), 1.0, tangent=False)
         split = p.ubasis.split_indices()
@@ -140,24 +136,6 @@ class MomentModel:
         self.unit_moment = float(self._f_r @ self._z_loaded)
         if abs(self.net_force) > _NET_FORCE_RTOL * np.abs(self._f_r).sum():
             raise InputError("rim moment pattern has a net force: check the rim boundary")
-        self._scalar = p.ubasis.with_element(_scalar_element())
-        pts = np.array([[disk.rs] * 3, [-half, 0.0, half]])
-        self._probe = self._scalar.probes(pts)
-
-    @property
-    def dofs(self) -> int:
-        return int(self.problem.ndofs)
-
-    def midsurface(self, x, n: int = 41) -> np.ndarray:
-        """Deformed mid-surface (z = 0 in the reference) from rp to rs, shape (2, n) [m]."""
-        d = self.disk
-        pts = np.vstack([np.linspace(d.rp, d.rs, n), np.zeros(n)])
-        probe = self._scalar.probes(pts)
-        return pts + np.vstack([probe @ x[self._split[0]], probe @ x[self._split[1]]])
-
-    def rim_probe(self, x):
-        """Displacements (u_r, u_z) [m] at the back corner, rim centre and front corner."""
-        return self._probe @ x[self._split[0]], self._probe @ x[self._split[1]]
 
     def moment(self, x, load_factor: float) -> float:
         """Couple of the applied traction on the deformed rim [N m/rad]."""
@@ -214,9 +192,3 @@ class MomentModel:
             if keep_states:
                 states.append(sol.x.copy())
         return MomentSweep(tuple(points), self.dofs, time.perf_counter() - t0, tuple(states))
-
-
-def _scalar_element():
-    from skfem import ElementTriP2
-
-    return ElementTriP2()

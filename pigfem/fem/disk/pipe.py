@@ -13,14 +13,13 @@ contact pressure per radian, ``Fwall = Fcirc / r`` with ``r`` the pipe radius.
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from pigfem.core.disk import SealingDisk
-from pigfem.core.errors import ConvergenceError, InputError
-from pigfem.fem.disk.tip import DiskFEM, DiskPoint, DiskSweep
+from pigfem.core.errors import InputError
+from pigfem.fem.disk.base import DiskFEM, DiskPoint, DiskSweep
 
 __all__ = ["PipeContact", "PipeContactModel"]
 
@@ -66,6 +65,15 @@ class PipeContactModel(DiskFEM):
     :math:`W_a = \\int N_a r\\, dS`, :math:`F_{wall} = F_{circ} / r_{pipe}`,
     :math:`F_{friction} = \\mu F_{wall}`, :math:`F_{axial} = 2 \\pi \\mu F_{circ}`
     (thesis Eq. 3.1-3.4).
+
+    Examples
+    --------
+    >>> from pigfem.core import Hencky, get_disk
+    >>> from pigfem.fem.disk import PipeContact, PipeContactModel
+    >>> disk, material = get_disk("bh-53"), Hencky(12.25e6, 0.45)
+    >>> model = PipeContactModel(disk, material, PipeContact(0.3), size=0.015)
+    >>> f"Fcirc {model.sweep([1.0]).points[0].fcirc:.3g} N/rad"
+    'Fcirc 222 N/rad'
     """
 
     def __init__(
@@ -144,35 +152,31 @@ class PipeContactModel(DiskFEM):
         from pigfem.fem.solid import SolidSolution
 
         targets, radii = self._targets(oversizes_pct)
-        t0 = time.perf_counter()
         self.contact.multiplier = np.zeros_like(self.contact.multiplier)
-        x = np.zeros(self.problem.ndofs)
-        r_old, done, points, states = self.disk.rs, 0.0, [], []
+        state = {"x": np.zeros(self.problem.ndofs), "r_old": self.disk.rs, "started": False}
         steps = StepOptions(initial=0.5, maximum=1.0, minimum=1.0 / 1024.0)
-        for target, r_pipe in zip(targets, radii, strict=True):
-            self.contact.obstacle = RigidCylinder(float(r_pipe), start=float(r_old))
-            start = SolidSolution(x, 0.0, None) if points else None
-            try:
-                sol, _ = solve_contact(
-                    self.problem, [self.contact], 1.0, start=start, options=options, steps=steps
-                )
-            except ConvergenceError as exc:
-                err = ConvergenceError(
-                    f"pipe contact sweep failed on the way to {target:g} % oversize "
-                    f"(pipe radius {r_pipe:.6g} m): {exc.reason}",
-                    last_converged=done,
-                    history=exc.history,
-                )
-                if not partial:
-                    raise err from None
-                return DiskSweep(
-                    tuple(points), self.dofs, time.perf_counter() - t0, tuple(states), str(err)
-                )
-            x, r_old, done = sol.x, float(r_pipe), float(target)
-            pt = self._point(x, r_pipe, len(sol.path.steps), sol.iterations)
-            points.append(pt)
-            if keep_states:
-                states.append(x.copy())
-            if progress is not None:
-                progress(len(points) - 1, pt)
-        return DiskSweep(tuple(points), self.dofs, time.perf_counter() - t0, tuple(states))
+
+        def advance(i, target, done):
+            r_pipe = float(radii[i])
+            self.contact.obstacle = RigidCylinder(r_pipe, start=float(state["r_old"]))
+            start = SolidSolution(state["x"], 0.0, None) if state["started"] else None
+            sol, _ = solve_contact(
+                self.problem, [self.contact], 1.0, start=start, options=options, steps=steps
+            )
+            state.update(x=sol.x, r_old=r_pipe, started=True)
+            return sol.x, self._point(sol.x, r_pipe, len(sol.path.steps), sol.iterations)
+
+        def failed(i, target):
+            return (
+                f"pipe contact sweep failed on the way to {target:g} % oversize "
+                f"(pipe radius {float(radii[i]):.6g} m)"
+            )
+
+        return self._sweep_loop(
+            targets,
+            advance,
+            failed,
+            partial=partial,
+            keep_states=keep_states,
+            progress=progress,
+        )
