@@ -33,7 +33,8 @@ def test_all_resolves(name):
 def test_light_import():
     """``import pigfem`` and the analytical model load neither gmsh, skfem nor pyvista."""
     code = (
-        "import sys, pigfem, pigfem.analytical.wall, pigfem.core.materials, pigfem.core.disk;"
+        "import sys, pigfem, pigfem.analytical.wall, pigfem.core.materials;"
+        "import pigfem.core.sealing_disk, pigfem.core.inputs;"
         "import pigfem.verify, pigfem.lubrication, pigfem.flow;"
         "bad = [m for m in ('gmsh', 'skfem', 'pyvista', 'vtk', 'matplotlib') if m in sys.modules];"
         "print(','.join(bad))"

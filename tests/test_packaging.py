@@ -78,8 +78,17 @@ def wheel_env(tmp_path_factory):
     deps = [p for p in sys.path if p.endswith("site-packages")]
     Path(site, "pigfem_test_deps.pth").write_text("\n".join(deps) + "\n")
     subprocess.run(
-        [sys.executable, "-m", "pip", "--python", str(py), "install", "--no-deps", "-q"]
-        + [str(wheel)],
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "--python",
+            str(py),
+            "install",
+            "--no-deps",
+            "-q",
+            str(wheel),
+        ],
         check=True,
         capture_output=True,
     )

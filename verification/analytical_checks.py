@@ -29,7 +29,7 @@ def _root_checks(results):
     from scipy.optimize import brentq
 
     from pigfem.analytical.wall import beta_residual, solve_beta
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.verify import compare, timed
 
     for clamping in CLAMPINGS:
@@ -87,7 +87,7 @@ def _moving_check(results):
     import numpy as np
 
     from pigfem.analytical.wall import wall_force
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.verify import compare, timed
 
     disk = get_disk("bh-53")
@@ -123,7 +123,7 @@ def _moving_check(results):
             source="thesis Eq. 3.17",
         )
     )
-    from pigfem.core.disk import mu_from_forces
+    from pigfem.core.sealing_disk import mu_from_forces
 
     mu_back = mu_from_forces(mov.faxial, mov.fcirc)
     results.append(
@@ -133,7 +133,7 @@ def _moving_check(results):
             float(np.max(mu_back)),
             MU_REF,
             TOL_IDENTITY,
-            source="THESIS.md section 0",
+            source="thesis Ch. 2.1.3 (force conversions)",
         )
     )
 
@@ -142,7 +142,7 @@ def _stability():
     import numpy as np
 
     from pigfem.analytical.wall import wall_force
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.verify import probe
 
     def sane(w):

@@ -100,7 +100,7 @@ def compute(level):
     results.append(
         compare(
             NAME,
-            "pigfem.lubrication.ehl.GW_CONSTANT vs 1/sqrt(2) [-]",
+            "pigfem.lubrication.footprint.GW_CONSTANT vs 1/sqrt(2) [-]",
             GW_CONSTANT,
             1.0 / math.sqrt(2.0),
             1e-15,

@@ -1,4 +1,4 @@
-"""BEM cantilever of THESIS.md section 6 (Table 6.1): discretization error and model error.
+"""BEM cantilever of thesis Ch. 6 (Table 6.1): discretization error and model error.
 
 (b) With boundary data from the exact plane-strain solution (Timoshenko & Goodier, Sec. 21)
 the BEM tip deflection error is pure discretization error. Linear elements with collocation
@@ -31,7 +31,8 @@ ASYMPTOTIC_NODES = 90
 EXPECTED_ORDER = 2.0
 #: least-squares order over the asymptotic rungs, within 0.25 of 2
 ORDER_TOL = 0.25
-#: issue's done-when: the finest exact-data rung reaches 0.1 % tip deflection error
+#: the finest exact-data rung within 0.1 % tip deflection error: a discretization error
+#: well below the thesis's 0.7 % gap to Bernoulli, which is therefore model error
 DONE_TOL = 1e-3
 #: envelope of a rung's error, C / N^2: twice the asymptotic constant (about 170) measured on
 #: this beam, so a rung outside it means the second-order behaviour was lost
@@ -87,7 +88,7 @@ def compute(level: str):
     results.append(
         compare(
             NAME,
-            "tip deflection error at the finest rung (done when <= 0.1 %) [-]",
+            "tip deflection error at the finest rung (target <= 0.1 %) [-]",
             finest.rel_error,
             0.0,
             DONE_TOL,
@@ -95,7 +96,7 @@ def compute(level: str):
             resolution=float(finest.nodes),
             dofs=2 * finest.nodes,
             runtime_s=finest.runtime_s,
-            source="issue 7 done-when",
+            source="Timoshenko & Goodier (1970) Sec. 21, exact solution",
         )
     )
     bern = tip_deflection(pb, "bernoulli")
@@ -194,11 +195,12 @@ def figures(run, outdir):
 CASE = Case(
     name=NAME,
     title="BEM cantilever: second-order discretization error and the thesis's Bernoulli check",
-    source="THESIS.md section 6, Table 6.1; Timoshenko & Goodier (1970) Sec. 21",
+    source="thesis Ch. 6, Table 6.1; Timoshenko & Goodier (1970) Sec. 21",
     description=__doc__,
     tolerance_reason=(
         "Order within 0.25 of 2 over the rungs with >= 4 elements across the height; the "
-        "finest rung within the issue's 0.1 %; every rung inside a 350/N^2 envelope; the "
+        "finest rung within 0.1 % (well below the thesis's 0.7 % gap, so that gap is model "
+        "error, not discretization); every rung inside a 350/N^2 envelope; the "
         "thesis comparison within the 6 % shear deflection plus the point-support logarithm."
     ),
     compute=compute,

@@ -1,4 +1,4 @@
-"""BEM lubrication model of THESIS.md section 7 on the node ladder of Fig. 7.4 (Table 7.1).
+"""BEM lubrication model of thesis Ch. 7 on the node ladder of Fig. 7.4 (Table 7.1).
 
 The disk cross-section (plane strain, nu = 0.5) is clamped between the spacers and pressed
 0.5 mm into the wall; asperity and Reynolds fluid pressures act on the rim face (thesis
@@ -165,7 +165,7 @@ def figures(run, outdir):
 CASE = Case(
     name=NAME,
     title="BEM lubrication (Table 7.1): node ladder, wall force, film height vs 5.2 sigma",
-    source="THESIS.md section 7, Table 7.1, Fig. 7.4",
+    source="thesis Ch. 7, Table 7.1, Fig. 7.4",
     description=__doc__,
     tolerance_reason=(
         "Equilibrium to 5e-3 of fwall; fwall within 5 % of the finest rung; the thesis's "

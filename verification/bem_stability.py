@@ -180,7 +180,7 @@ def compute(level: str):
 CASE = Case(
     name=NAME,
     title="BEM stiff and extreme inputs: nu = 0.5, 1:100 elements, near-boundary points, L/h=50",
-    source="issue 7 (stability matrix); Timoshenko & Goodier (1970) Sec. 21",
+    source="pigfem stability matrix; Timoshenko & Goodier (1970) Sec. 21",
     description=__doc__,
     tolerance_reason=(
         "Slender beam: second-order error measured at 5.0 % (802 nodes) and 1.3 % (1602); "

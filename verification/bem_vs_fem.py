@@ -1,4 +1,4 @@
-"""BEM against FEM on the exact-solution plane-strain cantilever (THESIS.md section 6).
+"""BEM against FEM on the exact-solution plane-strain cantilever (thesis Ch. 6).
 
 The end-loaded cantilever of Table 6.1 (E = 1000 MPa, h = 1 m, L = 5 m, P = 100 N/m) with the
 exact displacement of the Timoshenko-Goodier solution (plane strain through
@@ -11,7 +11,7 @@ structured meshes halving the element size. The BEM is :mod:`pigfem.bem` with li
 elements, at the same two Poisson ratios. P2 converges as ``h^3`` in the L2 norm of ``u``
 (Ciarlet 1978, Thm. 3.2.5 with Aubin-Nitsche); the tip deflection is a point value, whose
 max-norm estimate is also ``O(h^3)`` for quadratic elements (Scott 1976), at least 2 is
-asserted with a margin. The linear BEM converges as ``h^2`` (``verification/bem_beam.py``).
+asserted with a margin. The linear BEM converges as ``h^2`` (case ``bem_beam``).
 At equal run time the FEM is about four orders of magnitude more accurate here (measured: 2e-7
 against 1e-3 at about 1 s): its error falls as ``h^3`` (``n^-1.5`` in its unknowns ``n``) with a
 sparse direct solve, the BEM's as ``N^-2`` with a dense ``O(N^2)`` assembly and ``O(N^3)``
@@ -277,7 +277,7 @@ def figures(run, outdir):
 CASE = Case(
     name=NAME,
     title="BEM vs FEM on the exact-solution cantilever: error against run time",
-    source="THESIS.md section 6, Table 6.1; Timoshenko & Goodier (1970) Sec. 21",
+    source="thesis Ch. 6, Table 6.1; Timoshenko & Goodier (1970) Sec. 21",
     description=__doc__,
     tolerance_reason=(
         "FEM P2 orders within 0.3 of 3 (L2) and 0.5 of 3 (tip, so >= 2.5); BEM order within "

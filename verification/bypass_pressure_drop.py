@@ -299,7 +299,8 @@ CASE = Case(
     ),
     tolerance_reason=(
         "Same formulas evaluated two ways (logarithms against direct powers): round-off "
-        "tolerances, 1e-10 relative as the issue asks."
+        "tolerances, 1e-10 relative: above double-precision round-off amplified by the 12th "
+        "and 16th powers in Churchill's formula, far below the effect of any differing term."
     ),
     compute=compute,
     ladders={"quick": "6 flows 2.5-25 m^3/h", "full": f"{_FULL_POINTS} flows 2.5-25 m^3/h"},

@@ -53,8 +53,8 @@ def _hertz(factor, delta, augmented, size=0.25, refine=2, width=None):
 
 
 def _disk(mu, oversizes, size_t):
-    from pigfem.core.disk import get_disk
     from pigfem.core.materials import Hencky
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.pipe import PipeContact, PipeContactModel
 
     d = get_disk("bh-53")

@@ -35,8 +35,8 @@ LEVELS = {
 
 
 def _patch_check(results, size):
-    from pigfem.core.disk import get_disk
     from pigfem.core.materials import StVenantKirchhoff
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.tip import DiskModel, TipLoad
     from pigfem.studies.correction import E_LINEAR, MU, NU_LINEAR
     from pigfem.verify import compare

@@ -66,7 +66,7 @@ def shapes(disk, form: str, size_t: float, oversizes=OVERSIZES):
 
 
 def compute(level: str):
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
 
     disk = get_disk("bh-53")
     results, series = [], {}

@@ -24,8 +24,8 @@ TOL_DEFAULT_MESH = 0.01
 
 
 def compute(level: str):
-    from pigfem.core.disk import get_disk
     from pigfem.core.materials import StVenantKirchhoff
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.tip import DiskModel, TipLoad
     from pigfem.verify import compare, order_result
 
@@ -98,8 +98,9 @@ CASE = Case(
     description=__doc__.split("\n\n", 1)[1].replace("\n", " "),
     tolerance_reason=(
         "Observed order within 0.25 of 1 (or above): singular spacer edge and load end. The "
-        "default mesh, and every rung down to size t, within 1 % of the finest (the issue's "
-        "requirement for the quick level)."
+        "default mesh, and every rung down to size t, within 1 % of the finest: the disk "
+        "cases run on meshes of this range, so 1 % bounds the discretization error they "
+        "carry."
     ),
     compute=compute,
     ladders=LADDERS,

@@ -67,8 +67,8 @@ def _sweep(disk, material, mu, oversizes, size_t):
 
 def entries(level: str):
     """(label, thunk) of every stability entry at a level."""
-    from pigfem.core.disk import get_disk
     from pigfem.core.materials import Hencky, StVenantKirchhoff, default_mooney_rivlin
+    from pigfem.core.sealing_disk import get_disk
 
     h = SIZE_T[level]
     ov = OVERSIZES[level]
@@ -168,7 +168,7 @@ def compute(level: str):
             1e-5,
             kind="abs",
             runtime_s=s76.runtime_s if s76 is not None else 0.0,
-            source="issue 4: the 76 % sweep passes its limit point",
+            source="pigfem stability matrix: the 76 % sweep passes its limit point",
         )
     )
     series = {
@@ -181,7 +181,7 @@ def compute(level: str):
 CASE = Case(
     name=NAME,
     title="Disk FEM stability: near-incompressible, 76 % clamping, 30 % oversize, mu, t",
-    source="pigfem stability matrix (issue 4)",
+    source="pigfem stability matrix",
     description=(
         "Extreme inputs of the disk FEM: Poisson's ratio up to 0.4999 (mixed u/p), the 76 % "
         "disk through its limit point to 7 % (Hencky, Mooney-Rivlin; full level also SVK), "

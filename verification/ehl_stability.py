@@ -19,8 +19,9 @@ import itertools
 from pigfem.verify import Case, compare
 
 NAME = "ehl_stability"
-SOURCE = "issue 6 stability matrix"
-#: the converged balance, relative to the mean contact pressure (issue requirement)
+SOURCE = "pigfem stability matrix"
+#: the converged balance, relative to the mean contact pressure: Newton stops at 1e-10
+#: (pigfem.lubrication.ehl.RTOL), so 1e-8 certifies a converged state with margin
 TOL_RESIDUAL = 1e-8
 SPEEDS = (1e-3, 1e-1, 1e1, 1e2)
 SIGMAS = (1e-7, 1e-6, 1e-5, 1e-4)

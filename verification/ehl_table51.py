@@ -26,7 +26,8 @@ SOURCE = "thesis Sec. 5.3, Table 5.1, Eq. 5.24"
 SPEEDS = (0.31, 1.0, 3.1, 10.0)
 THESIS_PEAK_FILM = (0.24, 0.48, 0.93, 1.8)  # [sigma]
 THESIS_CONSERVATION = (0.88, 0.7984, 0.6756, 0.5263)
-#: the converged balance, relative to the mean contact pressure (issue requirement)
+#: the converged balance, relative to the mean contact pressure: Newton stops at 1e-10
+#: (pigfem.lubrication.ehl.RTOL), so 1e-8 certifies a converged state with margin
 TOL_RESIDUAL = 1e-8
 #: pigfem vs its own implementation of the thesis discretization: the first-order error of
 #: that scheme at 400 nodes, measured up to 3.8e-3 (film at 10 m/s), plus a 30 % margin
@@ -67,7 +68,7 @@ def compute(level):
                 0.0,
                 TOL_RESIDUAL,
                 kind="abs",
-                source="issue: residual below 1e-8 of the load",
+                source="pigfem Newton convergence (residual 1e-8 of the mean pressure)",
                 **kw,
             ),
             compare(
@@ -180,7 +181,8 @@ CASE = Case(
     source=SOURCE,
     description=__doc__.split("\n\n", 1)[1].replace("\n", " "),
     tolerance_reason=(
-        "Residual 1e-8 of the mean contact pressure (issue). pigfem vs the thesis's own "
+        "Residual 1e-8 of the mean contact pressure (Newton stops at 1e-10: a converged "
+        "state, with margin). pigfem vs the thesis's own "
         "discretization: the first-order error of that scheme at the mesh used. The thesis "
         "numbers are reported beside pigfem's (informational, 5 % would count as agreement), "
         "not asserted: they lie outside the range the stated equations can produce, and the "

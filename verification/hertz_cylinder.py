@@ -24,8 +24,8 @@ from pigfem.verify import Case, compare, order_result, probe, timed
 
 NAME = "hertz_cylinder"
 SOURCE = "thesis App. D.2 (Fig. D.2-D.3); Hertz / Johnson (1985) Sec. 4.3"
-#: done-when of the issue: Hertz's half-space result applied to a finite cylinder at
-#: a / R = 0.075, plus the remaining discretization error of the finest rung
+#: Hertz's half-space result applied to a finite cylinder at a / R = 0.075 (the model
+#: error of the idealisation), plus the remaining discretization error of the finest rung
 HERTZ_TOL = 0.02
 #: contact edge regularity (p ~ sqrt at the edge) limits P2 to about order 1.5
 EXPECTED_ORDER = 1.5
@@ -37,7 +37,7 @@ BALANCE_TOL = 1e-6
 #: error cap of a rung against the finest one: the coarsest rung (h = 0.1 m) has about
 #: 1.5 elements across the 0.15 m half-width
 RUNG_CAP = 0.2
-#: where Hertz "holds": the deviation the done-when accepts
+#: where Hertz "holds": the same deviation as HERTZ_TOL, half-space idealisation included
 VALID_TOL = 0.02
 LADDER = {"quick": (0.4, 0.2, 0.1, 0.05), "full": (0.4, 0.2, 0.1, 0.05, 0.025)}
 LADDER_REFINE = 2
@@ -303,7 +303,7 @@ CASE = Case(
     source=SOURCE,
     description=__doc__.strip(),
     tolerance_reason=(
-        "2 % at 0.02 m: the issue's done-when (Hertz's half-space at a/R = 0.075 plus the "
+        "2 % at 0.02 m: Hertz's half-space idealisation at a/R = 0.075 plus the "
         "finest rung's discretization); order 1.5 +- 0.5: square-root contact edge on "
         "unstructured ladders; balance: Newton tolerance"
     ),

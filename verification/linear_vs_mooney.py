@@ -61,7 +61,7 @@ def _label(name, t):
 
 
 def _disk(name, t):
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
 
     return get_disk(name) if t is None else get_disk(name, t=t)
 

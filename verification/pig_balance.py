@@ -20,7 +20,7 @@ OVERSIZES_PCT = (1.0, 3.0, 5.6)
 
 
 def _design(oversize_pct=None, bypass_diameter=0.0, **kw):
-    from pigfem.core.disk import get_disk_spec
+    from pigfem.core.sealing_disk import get_disk_spec
     from pigfem.flow.balance import PigDesign, oversize_for_pipe_diameter
 
     spec = get_disk_spec(DISK_NAME)

@@ -66,7 +66,7 @@ def _contact_run(disk, mu, oversizes, size, material="hencky"):
 
 
 def compute(level):
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     results, series = [], {}

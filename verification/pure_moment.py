@@ -57,8 +57,8 @@ def moment_sweep(disk, form, size_t, betas=BETAS):
 
 def plate_limit():
     """FEM and Kirchhoff rim rotation at a small moment for decreasing thickness."""
-    from pigfem.core.disk import get_disk
     from pigfem.core.materials import LinearElastic
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.moment import MomentModel
 
     rows = []
@@ -73,7 +73,7 @@ def plate_limit():
 
 
 def compute(level: str):
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
 
     disk = get_disk("bh-53")
     results, series = [], {}

@@ -9,7 +9,8 @@ TOL_BETA = 0.5e-4
 #: Table 5.1 prints Fwall as 410 N/m (three significant digits) [N/m]
 TOL_FWALL = 0.5
 
-#: Table 5.1 inputs (THESIS.md section 2): BH disk, 53.25 % clamping, chamfer 1 mm
+#: Table 5.1 inputs of the wall force model (thesis Ch. 3.1, App. A, C): BH disk, 53.25 %
+#: clamping, chamfer 1 mm
 INPUTS = {"oversize_pct": 1.0, "chamfer": 0.001, "mu": 0.9, "E": 12.25e6, "nu": 0.45}
 REF_BETA = 0.6929
 REF_FWALL = 410.0
@@ -17,7 +18,7 @@ REF_FWALL = 410.0
 
 def compute(level: str):
     from pigfem.analytical.wall import wall_force
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.verify import timed
 
     disk = get_disk("bh-53", chamfer=INPUTS["chamfer"])

@@ -43,6 +43,20 @@ class CantileverProblem:
         Length [m].
     P : float
         End load [N/m] (per unit depth), acting in ``-y`` at ``x = L``.
+
+    Notes
+    -----
+    The defaults are thesis Table 6.1, with the second moment of area per unit depth and the
+    plane-strain modulus of Eq. 6.33-6.34:
+
+    .. math:: I = \\frac{h^3}{12}, \\qquad E^* = \\frac{E}{1 - \\nu^2}
+
+    Examples
+    --------
+    >>> from pigfem.analytical.cantilever import CantileverProblem
+    >>> pb = CantileverProblem(nu=0.3)
+    >>> pb.L, pb.h, round(pb.E_plane_strain / 1e6, 2), round(pb.I, 6)
+    (5.0, 1.0, 1098.9, 0.083333)
     """
 
     E: float = 1000e6
@@ -115,6 +129,14 @@ def exact_displacement(pb: CantileverProblem, x, clamp: str = "face") -> np.ndar
               v = -\\frac{\\nu' P (L - x) y^2}{2 E' I} - \\frac{P (L x^2/2 - x^3/6)}{E' I} + a x
 
     with :math:`a + b = -P c^2 / (2 I G)`.
+
+    Examples
+    --------
+    The loaded end's centre of the Table 6.1 beam, in micrometres:
+
+    >>> from pigfem.analytical.cantilever import TABLE_6_1, exact_displacement
+    >>> [round(v * 1e6, 2) for v in exact_displacement(TABLE_6_1, [5.0, 0.0]).tolist()]
+    [0.0, -39.75]
     """
     p = np.asarray(x, dtype=float)
     X, Y = p[..., 0], p[..., 1]
@@ -129,12 +151,28 @@ def exact_displacement(pb: CantileverProblem, x, clamp: str = "face") -> np.ndar
 def exact_stress(pb: CantileverProblem, x) -> np.ndarray:
     """Exact in-plane stress [Pa] at points ``x`` [m], shape (..., 2, 2).
 
+    Parameters
+    ----------
+    pb : CantileverProblem
+        Beam [m] and load [N/m].
+    x : array_like, shape (..., 2)
+        Points [m].
+
     Notes
     -----
     Timoshenko & Goodier (1970), Sec. 21:
 
     .. math:: \\sigma_x = \\frac{P (L - x) y}{I}, \\quad \\sigma_y = 0, \\quad
               \\tau_{xy} = -\\frac{P (c^2 - y^2)}{2 I}
+
+    Examples
+    --------
+    Bending stress at the clamped face's top edge and shear on the axis [Pa]:
+
+    >>> from pigfem.analytical.cantilever import TABLE_6_1, exact_stress
+    >>> s = exact_stress(TABLE_6_1, [[0.0, 0.5], [0.0, 0.0]])
+    >>> round(float(s[0, 0, 0]), 1), round(float(s[1, 0, 1]), 1)
+    (3000.0, -150.0)
     """
     p = np.asarray(x, dtype=float)
     X, Y = p[..., 0], p[..., 1]
@@ -156,6 +194,24 @@ def tip_deflection(pb: CantileverProblem, model: str = "exact", clamp: str = "fa
         (thesis Eq. 6.32).
     clamp : {"face", "axis"}
         See :func:`exact_displacement`.
+
+    Notes
+    -----
+    Bernoulli (thesis Eq. 6.32) ignores the shear deflection, which is not small at
+    ``L/h = 5``; the exact solution is Timoshenko & Goodier (1970), Sec. 21:
+
+    .. math:: v_{Bernoulli}(L) = \\frac{P L^3}{3 E^* I}
+
+    Examples
+    --------
+    Table 6.1's beam in micrometres; the ``"axis"`` clamp reproduces Bernoulli exactly:
+
+    >>> from pigfem.analytical.cantilever import TABLE_6_1, tip_deflection
+    >>> exact, bernoulli = tip_deflection(TABLE_6_1), tip_deflection(TABLE_6_1, "bernoulli")
+    >>> round(exact * 1e6, 2), round(bernoulli * 1e6, 2)
+    (39.75, 37.5)
+    >>> round(tip_deflection(TABLE_6_1, clamp="axis") * 1e6, 2)
+    37.5
     """
     if model == "bernoulli":
         return pb.P * pb.L**3 / (3.0 * pb.E_plane_strain * pb.I)

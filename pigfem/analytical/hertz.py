@@ -187,6 +187,16 @@ def effective_modulus(E1, nu1, E2=math.inf, nu2=0.0):
 
     (the thesis text calls ``E/(1 - nu^2)`` a plane *stress* modulus; it is the plane-strain
     one).
+
+    Examples
+    --------
+    The thesis's rubber on a rigid flat, and two equal rubber cylinders (App. D.2):
+
+    >>> from pigfem.analytical import effective_modulus
+    >>> round(effective_modulus(12.25e6, 0.45) / 1e6, 4)
+    15.3605
+    >>> round(effective_modulus(12.25e6, 0.45, 12.25e6, 0.45) / 1e6, 4)
+    7.6803
     """
     E1 = _arr("E1", E1)
     E2 = _arr("E2", E2, allow_inf=True)
@@ -200,6 +210,19 @@ def effective_radius(R1, R2=math.inf):
     Notes
     -----
     Thesis Eq. D.18: :math:`1/R = 1/R_1 + 1/R_2`.
+
+    Parameters
+    ----------
+    R1 : float
+        Radius of body 1 [m].
+    R2 : float, optional
+        Radius of body 2 [m]; the default ``inf`` is a flat.
+
+    Examples
+    --------
+    >>> from pigfem.analytical import effective_radius
+    >>> effective_radius(2.0, 2.0), effective_radius(2.0)
+    (1.0, 2.0)
     """
     inv = 1.0 / _arr("R1", R1, allow_inf=True) + 1.0 / _arr("R2", R2, allow_inf=True)
     if np.any(inv == 0):
@@ -225,6 +248,17 @@ def hertz_line_contact(F, R, E_star) -> HertzLineContact:
 
     .. math:: a = \\sqrt{\\frac{4 F R}{\\pi E^*}}, \\qquad
               p_0 = \\sqrt{\\frac{F E^*}{\\pi R}} = \\frac{2 F}{\\pi a}
+
+    Examples
+    --------
+    The thesis's cylinder (App. D.2: R = 2 m, E = 12.25 MPa, nu = 0.45) under 10 kN/m:
+
+    >>> from pigfem.analytical import effective_modulus, hertz_line_contact
+    >>> h = hertz_line_contact(1e4, 2.0, effective_modulus(12.25e6, 0.45))
+    >>> round(h.half_width * 1e3, 2), round(h.peak_pressure / 1e3, 1)
+    (40.72, 156.4)
+    >>> round(h.mean_pressure / h.peak_pressure, 4)  # pi / 4
+    0.7854
     """
     F = _arr("force F", F)
     R = float(_arr("radius R", R))
@@ -256,6 +290,12 @@ def winkler_stiffness(E_star, match="mean"):
     with Hertz's :math:`\\sqrt{F E^* / (\\pi R)}`:
 
     .. math:: K_2 = \\frac{3\\pi}{8} E^* \\quad\\text{or}\\quad K_2 = \\frac{8}{3\\pi} E^*
+
+    Examples
+    --------
+    >>> from pigfem.analytical import winkler_stiffness
+    >>> round(winkler_stiffness(1.0), 5), winkler_stiffness(1.0, "thesis")
+    (1.01346, 1.013)
     """
     if match not in WINKLER_FACTORS:
         raise InputError(f"match must be one of {sorted(WINKLER_FACTORS)}, got {match!r}")
@@ -284,6 +324,19 @@ def winkler_line_contact(indentation, R, K2) -> WinklerLineContact:
 
     The parabolic profile stands for the cylinder only while ``a < R`` (``delta_o < R/2``);
     beyond that an ``InputError``.
+
+    Examples
+    --------
+    Matched to Hertz's half-width (Eq. D.14), Winkler gives Hertz's ``a`` at the same force:
+
+    >>> from pigfem.analytical import (
+    ...     effective_modulus, hertz_line_contact, winkler_line_contact, winkler_stiffness)
+    >>> Es = effective_modulus(12.25e6, 0.45)
+    >>> w = winkler_line_contact(0.01, 2.0, winkler_stiffness(Es, "half_width"))
+    >>> round(w.force / 1e3, 1), round(w.half_width, 4)
+    (241.3, 0.2)
+    >>> round(hertz_line_contact(w.force, 2.0, Es).half_width / w.half_width, 6)
+    1.0
     """
     d = _arr("indentation", indentation)
     R = float(_arr("radius R", R))
@@ -339,8 +392,14 @@ def cylinder_approach(F, R, E, nu, *, reference="centre", depth=None):
 
     pigfem checks both by integrating the strain along the axis: McEwen's Hertz stresses for
     the depth form, plus the Flamant field of the opposite load and the disc's uniform
-    stress ``F / (pi R)`` for the centre form (tests/test_hertz.py). A half cylinder loaded
+    stress ``F / (pi R)`` for the centre form (pigfem's tests). A half cylinder loaded
     through its flat cut face (the FEM check) lies between the two references.
+
+    Examples
+    --------
+    >>> from pigfem.analytical import cylinder_approach
+    >>> round(cylinder_approach(1e4, 2.0, 12.25e6, 0.45) * 1e3, 3)  # [mm]
+    1.981
     """
     F = _arr("force F", F)
     R = float(_arr("radius R", R))
@@ -371,6 +430,15 @@ def cylinder_on_flat(indentation, R, E, nu, *, reference="centre", depth=None) -
 
     defined while :math:`e^k \\delta / A \\le 1/e` (beyond that no force gives this approach;
     an ``InputError``). The half-width and peak pressure are Hertz's at that force.
+
+    Examples
+    --------
+    The inverse of :func:`cylinder_approach`:
+
+    >>> from pigfem.analytical import cylinder_approach, cylinder_on_flat
+    >>> d = cylinder_approach(1e4, 2.0, 12.25e6, 0.45)
+    >>> round(cylinder_on_flat(d, 2.0, 12.25e6, 0.45).force, 6)
+    10000.0
     """
     from scipy.special import lambertw
 

@@ -24,7 +24,7 @@ def plate_rotation(disk, moment: float, E: float, nu: float) -> float:
     Parameters
     ----------
     disk : SealingDisk
-        Inner edge ``a = rp`` clamped, outer edge ``b = rs`` free.
+        Inner edge ``a = rp`` [m] clamped, outer edge ``b = rs`` [m] free, thickness ``t`` [m].
     moment : float
         Edge moment per radian [N m/rad] (``m_b b``).
     E, nu : float
@@ -38,6 +38,13 @@ def plate_rotation(disk, moment: float, E: float, nu: float) -> float:
 
     .. math:: \\theta(b) = \\frac{m_b (b - a^2/b)}{D [(1 + \\nu) + (1 - \\nu) a^2 / b^2]},
               \\quad D = \\frac{E t^3}{12 (1 - \\nu^2)}
+
+    Examples
+    --------
+    >>> from pigfem.analytical.plate import plate_rotation
+    >>> from pigfem.core import get_disk
+    >>> round(plate_rotation(get_disk("bh-53"), 1.0, E=12.25e6, nu=0.45), 4)  # [rad]
+    0.1033
     """
     a, b, t = disk.rp, disk.rs, disk.t
     D = E * t**3 / (12.0 * (1.0 - nu**2))
@@ -61,6 +68,13 @@ def analytical_moment(disk, beta, E: float, nu: float):
     -----
     The internal moments of thesis Eq. 3.9-3.14 (:func:`pigfem.analytical.wall.moments`), the
     right-hand side of the moment balance without the pressure term.
+
+    Examples
+    --------
+    >>> from pigfem.analytical.plate import analytical_moment
+    >>> from pigfem.core import get_disk
+    >>> round(float(analytical_moment(get_disk("bh-53"), 0.5, E=12.25e6, nu=0.45)), 3)
+    3.081
     """
     m = moments(np.asarray(beta, dtype=float), disk, E, nu)
     return m["Mc"] + m["Mt"] + m["Mtheta"]
@@ -69,10 +83,29 @@ def analytical_moment(disk, beta, E: float, nu: float):
 def analytical_beta(disk, moment, E: float, nu: float):
     """Arc angle [rad] at which ``Mc + Mt + Mtheta`` equals ``moment`` [N m/rad].
 
-    ``E`` [Pa] and ``nu`` [-] as in :func:`analytical_moment`.
+    Parameters
+    ----------
+    disk : SealingDisk
+        Geometry [m].
+    moment : float or array_like
+        Internal moment per radian [N m/rad].
+    E, nu : float
+        Young's modulus [Pa] and Poisson's ratio [-], as in :func:`analytical_moment`.
 
-    The internal moment increases monotonically with ``beta`` on (0, pi), so a dense
-    table and linear interpolation (error below 1e-6 rad) invert it.
+    Notes
+    -----
+    The inverse of thesis Eq. 3.12-3.14 summed. The internal moment increases monotonically
+    with ``beta`` on (0, pi), so a dense table and linear interpolation (error below 1e-6
+    rad) invert it.
+
+    Examples
+    --------
+    >>> from pigfem.analytical.plate import analytical_beta, analytical_moment
+    >>> from pigfem.core import get_disk
+    >>> disk = get_disk("bh-53")
+    >>> m = analytical_moment(disk, 0.5, E=12.25e6, nu=0.45)
+    >>> round(float(analytical_beta(disk, m, E=12.25e6, nu=0.45)), 5)
+    0.5
     """
     grid = np.linspace(1e-4, np.pi - 1e-4, BETA_TABLE)
     table = analytical_moment(disk, grid, E, nu)

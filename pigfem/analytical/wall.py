@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import ConvergenceError, GeometryError, InputError
+from pigfem.core.sealing_disk import SealingDisk
 
 __all__ = [
     "WallForce",
@@ -127,6 +127,18 @@ def beta_residual(beta, r, disk: SealingDisk):
 def solve_beta(r, disk: SealingDisk) -> np.ndarray:
     """The arc angle ``beta`` [rad] for pipe radii ``r`` [m]: the first root in (0, pi).
 
+    Parameters
+    ----------
+    r : float or array_like
+        Pipe inner radius [m], ``rp < r < rs``.
+    disk : SealingDisk
+        Geometry (``rs``, ``rp``, ``t``, ``chamfer``) [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``beta`` [rad], one per radius (at least 1D).
+
     The root is bracketed by the first sign change of ``f`` on a grid over (0, pi), then
     refined by Newton steps safeguarded with bisection, all vectorized over ``r``.
     ``f(0+) = r - rs < 0`` for a positive oversize and ``f(pi) = r - rp > 0``, so a root
@@ -138,6 +150,19 @@ def solve_beta(r, disk: SealingDisk) -> np.ndarray:
         If ``r <= rp`` or ``r >= rs`` (no bent shape reaches the wall).
     ConvergenceError
         If the safeguarded iteration does not close the bracket (not expected).
+
+    Notes
+    -----
+    The geometry equation of thesis Eq. 3.3-3.6 (:func:`beta_residual`), which the thesis
+    solves by plain Newton-Raphson (App. A).
+
+    Examples
+    --------
+    >>> from pigfem.analytical import solve_beta
+    >>> from pigfem.core import get_disk
+    >>> disk = get_disk("bh-53")
+    >>> [round(b, 4) for b in solve_beta(disk.pipe_radius([1.0, 2.0]), disk).tolist()]
+    [0.736, 0.8522]
     """
     r = np.atleast_1d(np.asarray(r, dtype=float))
     if np.any(r <= disk.rp) or np.any(r >= disk.rs):
@@ -214,6 +239,14 @@ def moments(beta, disk: SealingDisk, E: float, nu: float, dp=0.0) -> dict[str, n
               - \\frac{R_{\\Delta P} \\sin 2\\beta}{4} + r_p (1 - \\cos\\beta)\\right)
 
     with :math:`R_{\\Delta P} = R - t/2` as Eq. 3.10 says (the App. C.1 code uses ``R``).
+
+    Examples
+    --------
+    >>> from pigfem.analytical import moments
+    >>> from pigfem.core import get_disk
+    >>> m = moments(0.5, get_disk("bh-53"), E=12.25e6, nu=0.45)
+    >>> round(float(m["Mc"]), 3), round(float(m["Mtheta"]), 3), round(float(m["R"]), 3)
+    (0.981, 1.119, 0.151)
     """
     b = np.asarray(beta, dtype=float)
     t, rp = disk.t, disk.rp
@@ -272,6 +305,26 @@ def wall_force(
     With ``moving`` the pressure moment is ``(2 mu Fwall / r) K_dp``; the balance stays
     linear in Fwall and is solved exactly; it has no positive solution when the pressure
     moment grows faster than the wall-force moment, which raises ``InputError``.
+
+    Examples
+    --------
+    Thesis Table 5.1 takes ``Fwall = 410 N/m`` and ``beta = 0.6929`` from this model (Baker
+    Hughes disk, 1 % oversize, 1 mm chamfer, ``mu = 0.9``):
+
+    >>> from pigfem.analytical import wall_force
+    >>> from pigfem.core import get_disk
+    >>> res = wall_force(get_disk("bh-53", chamfer=0.001), 1.0, E=12.25e6, nu=0.45, mu=0.9)
+    >>> round(res.beta, 4), round(res.fwall)
+    (0.6929, 410)
+
+    An array of oversizes gives arrays; ``moving`` balances the pressure drop of Eq. 3.17:
+
+    >>> res = wall_force(get_disk("bh-53"), [1.0, 3.0, 5.0], E=12.25e6, nu=0.45, mu=0.3)
+    >>> [round(f) for f in res.fwall.tolist()]
+    [921, 1384, 1816]
+    >>> res = wall_force(get_disk("bh-53"), 2.0, E=12.25e6, nu=0.45, mu=0.3, moving=True)
+    >>> round(res.dp), round(2 * 0.3 * res.fwall / res.pipe_radius)
+    (5148, 5148)
     """
     d = np.asarray(oversize_pct, dtype=float)
     for name, v in (("E", E), ("correction", correction)):

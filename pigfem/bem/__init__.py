@@ -1,4 +1,4 @@
-"""2D boundary element method: plane-strain elasticity and Stokes flow (THESIS.md Ch. 6-7).
+"""2D boundary element method: plane-strain elasticity and Stokes flow (thesis Ch. 6-7).
 
 Direct collocation BEM with linear elements on closed polygons (:mod:`.geometry`), Kelvin's
 plane-strain kernels valid up to and including ``nu = 0.5`` (:mod:`.kelvin`), vectorized

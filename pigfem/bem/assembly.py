@@ -184,7 +184,7 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
 
     Notes
     -----
-    Brebbia, Telles & Wrobel (1984), Eq. (11.49); THESIS.md Eq. (6.30):
+    Brebbia, Telles & Wrobel (1984), Eq. (11.49); thesis Eq. (6.30):
 
     .. math:: H_{in} = \\hat H_{in} \\;(n \\ne i), \\qquad
               H_{ii} = -\\sum_{n \\ne i} H_{in}, \\qquad G_{in} = \\int U N_n\\, dS

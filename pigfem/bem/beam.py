@@ -77,7 +77,7 @@ def exact_boundary_conditions(
 
 
 def thesis_boundary_conditions(pb: CantileverProblem, mesh: BoundaryMesh) -> BoundaryConditions:
-    """THESIS.md section 6: ``u_x = 0`` on the clamp, ``u_y = 0`` at its mid node, ``P/h`` at L."""
+    """Thesis Ch. 6: ``u_x = 0`` on the clamp, ``u_y = 0`` at its mid node, ``P/h`` at L."""
     clamp_nodes = mesh.nodes_on(3)
     mid = clamp_nodes[np.argmin(np.abs(mesh.nodes[clamp_nodes, 1]))]
     bc = BoundaryConditions.traction_free(mesh.n_nodes)
@@ -134,6 +134,21 @@ def solve_cantilever(
         Default: Table 6.1.
     clamp : {"face", "axis"}
         Rotation convention of the exact solution.
+
+    Returns
+    -------
+    CantileverResult
+
+    Examples
+    --------
+    With exact boundary data the error is pure discretization error, 1.6 % at 98 nodes:
+
+    >>> from pigfem.bem.beam import solve_cantilever
+    >>> r = solve_cantilever(96)
+    >>> print(f"{r.nodes} nodes: tip {r.tip_deflection:.3e} m, exact {r.reference:.3e} m")
+    98 nodes: tip 3.911e-05 m, exact 3.975e-05 m
+    >>> r.rel_error < 0.02
+    True
     """
     t0 = time.perf_counter()
     mesh = cantilever_mesh(pb, nodes)

@@ -4,14 +4,14 @@ The contact face (chamfer and land) of a clamped plane-strain BEM body carries t
 that depend on the film height ``h`` at its nodes. Because the BEM is linear, the radial
 displacement of the face is ``u_y = C t`` with a compliance ``C`` computed once (one LU
 factorization, one solve per contact traction component), and the coupled problem is the
-small dense system ``R(h) = h + y + C t(h) - r = 0`` (THESIS.md Eq. 7.2).
+small dense system ``R(h) = h + y + C t(h) - r = 0`` (thesis Eq. 7.2).
 
 Two traction laws:
 
 - ``"coulomb"``: pressure ``Pa + Pf`` along the inward normal; tangentially the asperity
   friction ``mu_dry Pa`` and the fluid shear ``eta u / h + (h/2) dPf/dx``, opposing the pig's
   motion;
-- ``"thesis"``: THESIS.md Eq. (7.3)-(7.4) as written, ``fx = -nx (mu_dry Pa + Pf)``,
+- ``"thesis"``: thesis Eq. (7.3)-(7.4) as written, ``fx = -nx (mu_dry Pa + Pf)``,
   ``fy = -ny (Pa + Pf)``: no friction on the flat land, where ``nx = 0``.
 """
 

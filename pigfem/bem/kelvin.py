@@ -73,7 +73,7 @@ def kelvin_U(r: np.ndarray, nu: float, length_scale: float = 1.0) -> np.ndarray:
 
     Notes
     -----
-    Brebbia, Telles & Wrobel (1984), Eq. (11.41); THESIS.md section 6 (there scaled by
+    Brebbia, Telles & Wrobel (1984), Eq. (11.41); thesis Ch. 6 (there scaled by
     :math:`4\\pi`):
 
     .. math:: U_{lk} = \\frac{1}{8\\pi(1-\\nu)}\\left[-(3-4\\nu)\\,\\delta_{lk}\\ln\\frac{r}{\\ell}

@@ -1,4 +1,4 @@
-"""BEM lubrication model of THESIS.md section 7 (Table 7.1).
+"""BEM lubrication model of thesis Ch. 7 (Table 7.1).
 
 The sealing disk cross-section (plane strain, axial ``x`` across the thickness, radial ``y``)
 is a BEM body clamped on both faces between ``ri`` and ``rp`` (the spacer), pressed into the
@@ -6,7 +6,7 @@ pipe wall ``y = r`` by its oversize. The rim face (flat land plus the worn chamf
 ``tw`` at angle ``alpha`` on the leading edge, so that ``u > 0`` drags fluid into the
 converging chamfer) carries
 
-- the asperity pressure (Greenwood-Williamson, exponential heights, THESIS.md Eq. 7.3-7.4)
+- the asperity pressure (Greenwood-Williamson, exponential heights, thesis Eq. 7.3-7.4)
   ``Pa = (sqrt 2 / 2) Ks E / (1 - nu^2) exp(-h / sigma)`` (any sign of ``h``),
 - the fluid pressure ``Pf`` of the steady 1D Reynolds equation along the face
   (:func:`pigfem.lubrication.reynolds.reynolds_pressure`, wall moving at ``-u`` in the disk's
@@ -71,7 +71,7 @@ _CLAMP = (1, 6)
 
 @dataclass(frozen=True)
 class LubricationInput:
-    """Inputs of the BEM lubrication model (defaults: THESIS.md Table 7.1).
+    """Inputs of the BEM lubrication model (defaults: thesis Table 7.1).
 
     Parameters
     ----------
@@ -166,7 +166,7 @@ class LubricationResult:
         Axial contact force opposing the motion [N/m] (friction, plus on the chamfer the
         axial part of the pressure).
     mu : float
-        ``faxial / fwall`` [-] (friction over normal force; THESIS.md Eq. 7.1 writes the
+        ``faxial / fwall`` [-] (friction over normal force; thesis Eq. 7.1 writes the
         ratio with its ``x`` and ``y`` the other way round).
     fluid_fraction : float
         Share of the radial load carried by the fluid [-].
@@ -277,7 +277,7 @@ def solve_lubrication(
     Parameters
     ----------
     inp : LubricationInput
-        Default: THESIS.md Table 7.1.
+        Default: thesis Table 7.1.
     nodes : int
         Boundary nodes (the thesis's ladder: 29, 65, 137, 281).
     law : {"thesis", "coulomb"}
@@ -297,13 +297,25 @@ def solve_lubrication(
 
     Notes
     -----
-    THESIS.md Eq. (7.2)-(7.4). Newton on :math:`R(h) = h + y + u_y(t(h)) - r` with
+    Thesis Eq. (7.2)-(7.4). Newton on :math:`R(h) = h + y + u_y(t(h)) - r` with
     :math:`J = I + C\\,\\partial t/\\partial h`, started fully lubricated at
     ``START_SPEED_FACTOR u`` from a uniform film of ``START_FILM sigma`` and continued
     geometrically down to ``u``, each step warm-started from the last (adaptive steps). If
     that branch folds before ``u``, the speed is ramped up from the dry contact at rest
     instead (``branch`` of the result says which). Near 1 m/s the two paths can end on
     different solutions (a fold of the coupled problem).
+
+    Examples
+    --------
+    The thesis's input on the coarsest mesh of its ladder: the land is largely in asperity
+    contact, the film a fraction of the roughness.
+
+    >>> from pigfem.bem.lubrication import TABLE_7_1, solve_lubrication
+    >>> r = solve_lubrication(TABLE_7_1, nodes=29)
+    >>> print(f"Fwall {r.fwall:.0f} N/m, film {r.film_height / TABLE_7_1.sigma:.2f} sigma")
+    Fwall 951 N/m, film 0.34 sigma
+    >>> r.branch, r.reaction_balance < 5e-3
+    ('lubricated', True)
     """
     if law not in LAWS:
         raise InputError(f"law must be one of {LAWS}, got {law!r}")
@@ -344,7 +356,7 @@ def solve_lubrication_fixed_point(
     relax: float = 300.0,
     max_iter: int = 5000,
 ) -> LubricationResult:
-    """The thesis's scheme: under-relaxed fixed point on the film height (THESIS.md Eq. 7.6).
+    """The thesis's scheme: under-relaxed fixed point on the film height (thesis Eq. 7.6).
 
     Parameters
     ----------

@@ -33,7 +33,7 @@ def bench_analytical(n: int = 10_000) -> dict:
     import numpy as np
 
     from pigfem.analytical.wall import wall_force
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
 
     disk = get_disk("bh-53")
     ov = np.linspace(0.5, 10.0, n)
@@ -53,8 +53,8 @@ def bench_analytical(n: int = 10_000) -> dict:
 def bench_disk(repeat: int = 3) -> dict:
     """One Fcirc-oversize curve (0.5-7 %, Mooney-Rivlin, default mesh), and its baseline:
     the same curve measured at the load point (no outermost-point corrections)."""
-    from pigfem.core.disk import get_disk
     from pigfem.core.materials import default_mooney_rivlin
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     disk = get_disk("bh-53")

@@ -26,7 +26,7 @@ def _bench_point(p: Mapping) -> dict:
     cache-resident arrays: the cost is arithmetic, not memory bandwidth, like a FEM point's
     element loops)."""
     from pigfem.analytical.wall import wall_force
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
 
     d = get_disk("bh-53")
     over = [1.0 + 9.0 * i / 63 for i in range(64)]

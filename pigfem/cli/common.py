@@ -84,8 +84,8 @@ def add_disk_flags(p: argparse.ArgumentParser) -> None:
 
 
 def disk_from_args(args):
-    """The :class:`~pigfem.core.disk.SealingDisk` named by ``--disk`` and the geometry flags
-    (through :func:`pigfem.core.inputs.disk_from`, as every front end)."""
+    """The sealing disk named by ``--disk`` and the geometry flags (through
+    :func:`pigfem.core.inputs.disk_from`, as every front end)."""
     from pigfem.core.inputs import disk_from
 
     flags = {"rs": "--rs", "ri": "--ri", "t": "--thickness", "clamping": "--clamping"}

@@ -73,7 +73,7 @@ def _ehl_params(args):
     }
     if args.from_wall_force:
         from pigfem.analytical.wall import wall_force
-        from pigfem.core.disk import get_disk
+        from pigfem.core.sealing_disk import get_disk
 
         if args.beta is not None:
             raise InputError("--beta comes from the wall force model with --from-wall-force")

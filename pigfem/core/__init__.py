@@ -2,7 +2,17 @@
 axisymmetric convention, the thesis's constants, the named errors, and the one input layer
 that turns flat parameters into a disk, a modulus and a material."""
 
-from pigfem.core.disk import (
+from pigfem.core.errors import ConvergenceError, GeometryError, InputError, PigfemError
+from pigfem.core.materials import (
+    Hencky,
+    LinearElastic,
+    MooneyRivlin,
+    NeoHooke,
+    StVenantKirchhoff,
+    shore_to_E_bs,
+    shore_to_E_gent,
+)
+from pigfem.core.sealing_disk import (
     DISKS,
     DiskSpec,
     SealingDisk,
@@ -15,16 +25,6 @@ from pigfem.core.disk import (
     get_disk,
     get_disk_spec,
     mu_from_forces,
-)
-from pigfem.core.errors import ConvergenceError, GeometryError, InputError, PigfemError
-from pigfem.core.materials import (
-    Hencky,
-    LinearElastic,
-    MooneyRivlin,
-    NeoHooke,
-    StVenantKirchhoff,
-    shore_to_E_bs,
-    shore_to_E_gent,
 )
 
 __all__ = [

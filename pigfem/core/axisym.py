@@ -54,6 +54,21 @@ def hoop_stretch(x, u_r):
         Reference points [m].
     u_r : array_like
         Radial displacement at those points [m].
+
+    Notes
+    -----
+    A ring of radius ``r`` moved to ``r + u_r`` is stretched by one plus the hoop strain
+    ``u_r / r`` (Timoshenko & Goodier 1970, Theory of Elasticity, Ch. 4):
+
+    .. math:: \\lambda_\\theta = F_{\\theta\\theta} = \\frac{r + u_r}{r}
+
+    Examples
+    --------
+    The rim of the Baker Hughes disk pushed 3.2 mm inward:
+
+    >>> from pigfem.core.axisym import hoop_stretch
+    >>> round(float(hoop_stretch([[0.1615], [0.0]], -0.0032)[0]), 4)
+    0.9802
     """
     return 1.0 + np.asarray(u_r) / radius(x)
 
@@ -73,5 +88,16 @@ def revolved_volume(area, centroid_r, angle=2.0 * np.pi):
     Notes
     -----
     .. math:: V = \\theta \\, \\bar r \\, A
+
+    Examples
+    --------
+    The Baker Hughes disk's rectangular section revolved is an annulus:
+
+    >>> import math
+    >>> from pigfem.core.axisym import revolved_volume
+    >>> rs, ri, t = 0.1615, 0.0585, 0.015
+    >>> v = revolved_volume((rs - ri) * t, 0.5 * (rs + ri))
+    >>> math.isclose(v, math.pi * (rs**2 - ri**2) * t)
+    True
     """
     return angle * centroid_r * area

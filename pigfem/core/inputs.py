@@ -36,7 +36,6 @@ from __future__ import annotations
 import warnings
 
 from pigfem.core.constants import E_THESIS, NU_THESIS
-from pigfem.core.disk import SealingDisk, get_disk, get_disk_spec
 from pigfem.core.errors import InputError
 from pigfem.core.materials import (
     MR_RATIO,
@@ -47,6 +46,7 @@ from pigfem.core.materials import (
     StVenantKirchhoff,
     shore_to_E_gent,
 )
+from pigfem.core.sealing_disk import SealingDisk, get_disk, get_disk_spec
 
 __all__ = [
     "DEFAULT_MATERIAL",
@@ -118,7 +118,7 @@ def disk_from(
     Parameters
     ----------
     disk : str, optional
-        Thesis disk name (:func:`pigfem.core.disk.disk_names`).
+        Thesis disk name (:func:`pigfem.core.sealing_disk.disk_names`).
     rs, ri, t : float, optional
         Outer radius, inner radius and thickness [m]; override the named disk.
     clamping : float, optional

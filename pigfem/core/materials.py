@@ -94,6 +94,23 @@ class LinearElastic(_IsotropicENu):
         Young's modulus [Pa].
     nu : float
         Poisson's ratio [-], ``-1 < nu < 0.5``.
+
+    Notes
+    -----
+    Hooke's law, thesis Eq. B.3 (singular at ``nu = 0.5``):
+
+    .. math:: \\sigma = \\lambda \\operatorname{tr}(\\varepsilon) I + 2 \\mu \\varepsilon,
+              \\quad \\mu = \\frac{E}{2 (1 + \\nu)},
+              \\quad \\lambda = \\frac{E \\nu}{(1 + \\nu)(1 - 2 \\nu)}
+
+    Examples
+    --------
+    The thesis's linear disk material (Ch. 3.2.1):
+
+    >>> from pigfem.core import LinearElastic
+    >>> m = LinearElastic(12.25e6, 0.45)
+    >>> round(m.shear_modulus / 1e6, 4), round(m.bulk_modulus / 1e6, 3)
+    (4.2241, 40.833)
     """
 
 
@@ -216,6 +233,13 @@ class MooneyRivlin:
         -----
         .. math:: \\mu = 2 (C_{10} + C_{01}) = \\frac{E}{2 (1 + \\nu)}, \\quad
                   K = \\frac{E}{3 (1 - 2 \\nu)}
+
+        Examples
+        --------
+        >>> from pigfem.core import MooneyRivlin
+        >>> mr = MooneyRivlin.from_small_strain(12.25e6, 0.45, ratio=0.25)
+        >>> round(mr.C10 / 1e6, 4), round(mr.C01 / 1e6, 4), round(mr.E / 1e6, 6)
+        (1.6897, 0.4224, 12.25)
         """
         if not isinstance(ratio, (int, float, np.floating)) or not 0 <= ratio < math.inf:
             raise InputError(f"ratio C01/C10 must be finite and >= 0, got {ratio!r}")
@@ -269,6 +293,13 @@ def default_mooney_rivlin(E: float = E_THESIS, nu: float = NU_THESIS, ratio: flo
     equal the thesis's linear material (``E`` 12.25 MPa, ``nu`` 0.45), with
     ``C01/C10 = 0.25``. Pass your own :class:`MooneyRivlin` or fit one to uniaxial data with
     :func:`fit_mooney_rivlin`.
+
+    Examples
+    --------
+    >>> from pigfem.core.materials import default_mooney_rivlin
+    >>> mr = default_mooney_rivlin()
+    >>> round(mr.shear_modulus / 1e6, 4), round(mr.nu, 6), mr.C01 / mr.C10
+    (4.2241, 0.45, 0.25)
     """
     return MooneyRivlin.from_small_strain(E, nu, ratio)
 
@@ -294,6 +325,14 @@ def shore_to_E_gent(shore):
     Thesis Eq. B.1 (Gent 1958), E in MPa:
 
     .. math:: E = \\frac{0.0981 (56 + 7.62336 S)}{0.137505 (254 - 2.54 S)}
+
+    Examples
+    --------
+    Thesis Table B.1 (Gent row) in MPa:
+
+    >>> from pigfem.core import shore_to_E_gent
+    >>> [round(e / 1e6, 2) for e in shore_to_E_gent([65, 70, 75, 80, 85]).tolist()]
+    [4.43, 5.52, 7.05, 9.35, 13.18]
     """
     s = _check_shore(shore)
     e_mpa = 0.0981 * (56.0 + 7.62336 * s) / (0.137505 * (254.0 - 2.54 * s))
@@ -303,19 +342,55 @@ def shore_to_E_gent(shore):
 def shore_to_E_bs(shore):
     """Young's modulus from Shore A hardness by the British standard relation [Pa].
 
+    Parameters
+    ----------
+    shore : float or array_like
+        Shore A hardness, in (0, 100).
+
     Notes
     -----
     Thesis Eq. B.2 (BS 903), E in Pa:
 
     .. math:: S = 100 \\operatorname{erf}(3.186 \\times 10^{-4} \\sqrt{E}) \\;\\Rightarrow\\;
               E = \\left(\\operatorname{erf}^{-1}(S/100) / 3.186 \\times 10^{-4}\\right)^2
+
+    Examples
+    --------
+    Thesis Table B.1 (British standard row) in MPa:
+
+    >>> from pigfem.core import shore_to_E_bs
+    >>> [round(e / 1e6, 2) for e in shore_to_E_bs([65, 70, 75, 80, 85]).tolist()]
+    [4.3, 5.29, 6.52, 8.09, 10.21]
     """
     s = _check_shore(shore)
     return _scalar_like(shore, (special.erfinv(s / 100.0) / 3.186e-4) ** 2)
 
 
 def shore_from_E_bs(E):
-    """Shore A hardness from Young's modulus [Pa] by the British standard (thesis Eq. B.2)."""
+    """Shore A hardness from Young's modulus by the British standard (thesis Eq. B.2).
+
+    Parameters
+    ----------
+    E : float or array_like
+        Young's modulus [Pa], > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Shore A hardness [-].
+
+    Notes
+    -----
+    .. math:: S = 100 \\operatorname{erf}(3.186 \\times 10^{-4} \\sqrt{E})
+
+    Examples
+    --------
+    The inverse of :func:`shore_to_E_bs`:
+
+    >>> from pigfem.core.materials import shore_from_E_bs, shore_to_E_bs
+    >>> round(shore_from_E_bs(shore_to_E_bs(75.0)), 6)
+    75.0
+    """
     e = np.asarray(E, dtype=float)
     if np.any(~np.isfinite(e)) or np.any(e <= 0):
         raise InputError("E must be finite and > 0")
@@ -375,8 +450,21 @@ def fit_mooney_rivlin(stretch, nominal_stress, max_stretch: float | None = None)
 
     Notes
     -----
+    Least squares as in thesis App. B (which fitted its constants to its own tension tests):
+
+    .. math:: \\min_{C_{10}, C_{01}} \\sum_i \\big(P(\\lambda_i; C_{10}, C_{01}) - P_i\\big)^2
+
     The model is linear in the constants (:func:`mooney_rivlin_uniaxial`); the normal
     equations are solved by Cholesky after column scaling.
+
+    Examples
+    --------
+    Treloar's natural rubber up to 100 % stretch:
+
+    >>> from pigfem.core.materials import fit_mooney_rivlin, load_treloar
+    >>> fit = fit_mooney_rivlin(*load_treloar(), max_stretch=2.0)
+    >>> fit.n_points, round(fit.C10 / 1e6, 3), round(fit.C01 / 1e6, 3)
+    (7, 0.083, 0.137)
     """
     lam = np.asarray(stretch, dtype=float).ravel()
     p = np.asarray(nominal_stress, dtype=float).ravel()

@@ -61,6 +61,17 @@ def exact_field(pb):
     -----
     Wraps :func:`pigfem.analytical.cantilever.exact_displacement` (Timoshenko & Goodier
     1970, Sec. 21, face clamp), whose points are (..., 2).
+
+    Examples
+    --------
+    The loaded end's centre of thesis Table 6.1's beam, in micrometres:
+
+    >>> import numpy as np
+    >>> from pigfem.analytical.cantilever import TABLE_6_1
+    >>> from pigfem.fem.cantilever import exact_field
+    >>> u = exact_field(TABLE_6_1)
+    >>> [round(v * 1e6, 2) for v in u(np.array([[5.0], [0.0]])).ravel().tolist()]
+    [0.0, -39.75]
     """
     from pigfem.analytical.cantilever import exact_displacement
 
@@ -86,6 +97,17 @@ def exact_traction(pb, normal):
               \\quad \\tau_{xy} = -\\frac{P (c^2 - y^2)}{2 I}
 
     (Timoshenko & Goodier 1970, Sec. 21; :func:`pigfem.analytical.cantilever.exact_stress`).
+
+    Examples
+    --------
+    The end load's shear traction on the axis of the loaded end ``x = L`` [Pa]:
+
+    >>> import numpy as np
+    >>> from pigfem.analytical.cantilever import TABLE_6_1
+    >>> from pigfem.fem.cantilever import exact_traction
+    >>> t = exact_traction(TABLE_6_1, (1.0, 0.0))
+    >>> t(np.array([[5.0], [0.0]])).ravel().tolist()
+    [0.0, -150.0]
     """
     from pigfem.analytical.cantilever import exact_stress
 
@@ -113,6 +135,15 @@ def fem_material(pb, formulation: str):
     ``LinearElastic`` refuses ``nu = 0.5`` (its Lame ``lambda`` is infinite, thesis Eq. B.3);
     the linear model with shear modulus :math:`G = E / 3` and bulk modulus
     :math:`K = \\infty` is the same material, and the mixed form handles it exactly.
+
+    Examples
+    --------
+    >>> from pigfem.analytical.cantilever import TABLE_6_1, CantileverProblem
+    >>> from pigfem.fem.cantilever import fem_material
+    >>> type(fem_material(TABLE_6_1, "mixed")).__name__
+    'LinearModel'
+    >>> type(fem_material(CantileverProblem(nu=0.3), "displacement")).__name__
+    'LinearElastic'
     """
     from pigfem.core.errors import InputError
     from pigfem.core.materials import LinearElastic
@@ -144,6 +175,16 @@ def fem_cantilever(pb, size: float, formulation: str = "mixed", material=None) -
     Displacement of Timoshenko & Goodier's solution on ``left``, its tractions on ``right``,
     ``top`` and ``bottom`` (zero on the latter two), as for the BEM
     (:func:`pigfem.bem.beam.exact_boundary_conditions`).
+
+    Examples
+    --------
+    Thesis Table 6.1's incompressible beam on a coarse 0.5 m Taylor-Hood mesh:
+
+    >>> from pigfem.analytical.cantilever import TABLE_6_1
+    >>> from pigfem.fem.cantilever import fem_cantilever
+    >>> rung = fem_cantilever(TABLE_6_1, size=0.5)
+    >>> round(rung.tip_deflection * 1e6, 2), rung.rel_error < 1e-3  # [um], exact 39.75
+    (39.75, True)
     """
     from pigfem.analytical.cantilever import tip_deflection
     from pigfem.fem.solid import Fix, SolidProblem, Traction

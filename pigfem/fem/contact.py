@@ -54,6 +54,27 @@ class RigidFlat:
     """A rigid straight obstacle through ``point`` [m] with unit ``normal`` into the body.
 
     In plane strain a flat; the body lies on the side the normal points to.
+
+    Parameters
+    ----------
+    point : tuple of float
+        A point of the line ``(x, y)`` [m].
+    normal : tuple of float
+        Unit normal ``(n_x, n_y)`` [-] pointing into the body.
+
+    Notes
+    -----
+    The gap of a body point at ``X + u`` (Wriggers, Computational Contact Mechanics, 2006,
+    normal gap of a rigid surface), negative for penetration:
+
+    .. math:: g = n \\cdot (X + u) - n \\cdot x_0
+
+    Examples
+    --------
+    >>> from pigfem.fem.contact import RigidFlat
+    >>> n, c = RigidFlat(point=(0.0, -0.01)).line(load_factor=1.0)
+    >>> n.tolist(), c
+    ([0.0, 1.0], -0.01)
     """
 
     point: tuple[float, float] = (0.0, 0.0)
@@ -79,6 +100,30 @@ class RigidCylinder:
 
     With ``start`` [m] the radius moves linearly with the load factor from ``start``
     (load factor 0) to ``radius`` (load factor 1): the pipe closing in on the disk.
+
+    Parameters
+    ----------
+    radius : float
+        Pipe inner radius at load factor 1 [m].
+    start : float, optional
+        Pipe radius at load factor 0 [m] (default ``radius``).
+
+    Notes
+    -----
+    In the meridian plane the wall is the line ``r = r_pipe``; the gap of a boundary point at
+    radius ``r`` displaced by ``u_r`` at load factor :math:`\\lambda` is
+
+    .. math:: g = r_{pipe}(\\lambda) - (r + u_r), \\qquad
+              r_{pipe}(\\lambda) = r_0 + \\lambda (r_{pipe} - r_0)
+
+    Examples
+    --------
+    A pipe closing in from the Baker Hughes disk's rim radius to 0.158 m:
+
+    >>> from pigfem.fem.contact import RigidCylinder
+    >>> wall = RigidCylinder(radius=0.158, start=0.1615)
+    >>> round(wall.radius_at(0.5), 6), round(wall.radius_at(1.0), 6)
+    (0.15975, 0.158)
     """
 
     radius: float
@@ -420,6 +465,19 @@ def solve_contact(
     until :math:`\\max_a |\\lambda^{k+1}_a - \\lambda^k_a| \\le`
     ``tolerance`` :math:`\\max_a \\lambda^{k+1}_a`. The rate improves with the penalty (a
     soft one, 0.1 E*/h, needs more than ``MAX_UZAWA`` outer iterations).
+
+    Examples
+    --------
+    The Hertz cylinder of :class:`pigfem.fem.hertz.HertzFEM` (a quarter model) pressed
+    10 mm on a coarse mesh; the load factor is the indentation [m]:
+
+    >>> from pigfem.fem.contact import solve_contact
+    >>> from pigfem.fem.hertz import HertzFEM
+    >>> model = HertzFEM(size=0.5, refine=3, max_indentation=0.01)
+    >>> sol, uzawa = solve_contact(model.problem, [model.contact], 0.01)
+    >>> state = model.contact.state(sol.x, 0.01)
+    >>> state.penetration < 1e-6, round(2 * state.normal_force / 1e3)  # [kN/m]
+    (True, 62)
     """
     from pigfem.fem.newton import DEFAULT_OPTIONS, DEFAULT_STEPS, newton
     from pigfem.fem.solid import SolidSolution

@@ -17,12 +17,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pigfem.core.constants import E_THESIS, NU_THESIS
 from pigfem.core.errors import InputError
 
 __all__ = ["HERTZ_E", "HERTZ_NU", "HERTZ_R", "HertzFEM", "HertzPoint", "hertz_material"]
 
 #: the thesis's cylinder (App. D.2)
-HERTZ_R, HERTZ_E, HERTZ_NU = 2.0, 12.25e6, 0.45
+HERTZ_R, HERTZ_E, HERTZ_NU = 2.0, E_THESIS, NU_THESIS
 #: refined contact arc beyond Johnson's half-width estimate at the largest indentation
 _WIDTH_MARGIN = 1.3
 
@@ -39,6 +40,12 @@ def hertz_material(name: str = "linear", E: float = HERTZ_E, nu: float = HERTZ_N
         Young's modulus [Pa].
     nu : float
         Poisson's ratio [-].
+
+    Examples
+    --------
+    >>> from pigfem.fem.hertz import hertz_material
+    >>> type(hertz_material("svk")).__name__, hertz_material().E
+    ('StVenantKirchhoff', 12250000.0)
     """
     from pigfem.core.materials import LinearElastic, StVenantKirchhoff, default_mooney_rivlin
 
@@ -107,6 +114,23 @@ class HertzFEM:
         Contact penalty [Pa/m].
     augmented : bool
         Uzawa iterations (False: pure penalty).
+
+    Notes
+    -----
+    Compared with Hertz's line contact (thesis Eq. D.12-D.13, Johnson 1985, Sec. 4.3):
+
+    .. math:: a = \\sqrt{\\frac{4 F R}{\\pi E^*}}, \\qquad p_0 = \\sqrt{\\frac{F E^*}{\\pi R}}
+
+    Examples
+    --------
+    The thesis's cylinder (App. D.2) pressed 10 mm on a coarse mesh: the peak pressure is
+    Hertz's within 1 %.
+
+    >>> from pigfem.fem import HertzFEM
+    >>> model = HertzFEM(size=0.5, refine=3, max_indentation=0.01)
+    >>> point = model.run([0.01])[0]
+    >>> round(point.force / 1e3), abs(point.peak_pressure / point.peak_pressure_hertz - 1) < 0.01
+    (62, True)
     """
 
     def __init__(

@@ -151,7 +151,23 @@ DEFAULT_STEPS = StepOptions()
 
 
 def sparse_solve(J, r):
-    """Solve ``J x = r`` with a sparse LU; a singular matrix raises ``ConvergenceError``."""
+    """Solve ``J x = r`` with a sparse LU; a singular matrix raises ``ConvergenceError``.
+
+    Parameters
+    ----------
+    J : scipy.sparse matrix
+        Square system matrix (any unit).
+    r : numpy.ndarray
+        Right-hand side (units of ``J x``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from scipy import sparse
+    >>> from pigfem.fem.newton import sparse_solve
+    >>> sparse_solve(sparse.diags([2.0, 4.0]), np.array([2.0, 2.0])).tolist()
+    [1.0, 0.5]
+    """
     with warnings.catch_warnings():
         warnings.simplefilter("error", spla.MatrixRankWarning)
         try:
@@ -184,6 +200,17 @@ def jacobian_error(fun, z, step: float, scale=None, seed: int = 0) -> float:
     float
         :math:`\\|J v - (r(z + h v) - r(z - h v)) / 2h\\| / \\|J v\\|` [-]; central
         differences have an :math:`O(h^2)` truncation error.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from scipy import sparse
+    >>> from pigfem.fem.newton import jacobian_error
+    >>> def fun(z, tangent=True):
+    ...     r = np.array([z[0] ** 2 + z[1], np.sin(z[1])])
+    ...     return r, sparse.csr_matrix([[2.0 * z[0], 1.0], [0.0, np.cos(z[1])]])
+    >>> jacobian_error(fun, np.array([1.0, 0.5]), step=1e-4) < 1e-6
+    True
     """
     v = np.random.default_rng(seed).standard_normal(z.size)
     if scale is not None:
@@ -290,6 +317,20 @@ def newton(fun, z0, options: NewtonOptions = DEFAULT_OPTIONS, label: str = "") -
     round-off floor of an ill-conditioned system).
     Line search on :math:`s(\\eta) = \\Delta z \\cdot r(z + \\eta \\Delta z)` by linear
     interpolation to its root (Bonet & Wood 2008, Sec. 9.5.1).
+
+    Examples
+    --------
+    The square root of 2 as the root of :math:`z^2 - 2`:
+
+    >>> import numpy as np
+    >>> from scipy import sparse
+    >>> from pigfem.fem.newton import newton
+    >>> def fun(z):
+    ...     r = z**2 - 2.0
+    ...     return r, sparse.csr_matrix(np.diag(2.0 * z)), float(np.abs(r).max()) / 2.0
+    >>> out = newton(fun, np.array([1.0]))
+    >>> out.converged, round(float(out.z[0]), 9)
+    (True, 1.414213562)
     """
     z = np.array(z0, dtype=float)
     res, ens = [], []
@@ -391,6 +432,27 @@ def continuation(
     ------
     ConvergenceError
         When the step falls below ``steps.minimum`` of the range.
+
+    Notes
+    -----
+    Incremental load stepping with Newton corrections at every step (Bathe, Finite Element
+    Procedures, 1996, Sec. 8.4), halving the step after a failed one.
+
+    Examples
+    --------
+    Follow the root of :math:`z^3 + z - t` from ``t = 0`` to ``t = 10`` (``z = 2``):
+
+    >>> import numpy as np
+    >>> from scipy import sparse
+    >>> from pigfem.fem.newton import continuation
+    >>> def make_fun(t):
+    ...     def fun(z):
+    ...         r = z**3 + z - t
+    ...         return r, sparse.csr_matrix(np.diag(3.0 * z**2 + 1.0)), float(abs(r[0])) / 10.0
+    ...     return fun
+    >>> path = continuation(make_fun, np.array([0.0]), 0.0, 10.0)
+    >>> path.parameter, round(float(path.z[0]), 6)
+    (10.0, 2.0)
     """
     span = end - start
     if span == 0.0:

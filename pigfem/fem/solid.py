@@ -43,17 +43,8 @@ from pigfem.fem.newton import (
     sparse_solve,
 )
 
-__all__ = [
-    "BodyForce",
-    "Couple",
-    "Fix",
-    "PointLoad",
-    "Pressure",
-    "SolidProblem",
-    "SolidSolution",
-    "Traction",
-    "component_index",
-]
+# the conditions of pigfem.fem.conditions stay importable from here, where problems are built
+__all__ = ["SolidProblem", "SolidSolution"]
 
 #: displacement control advances in at most tenths of the target range
 CONTROL_STEPS = StepOptions(initial=0.1, maximum=0.1)

@@ -12,8 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pigfem.core.disk import SealingDisk
+from pigfem.core.constants import NU_THESIS
 from pigfem.core.errors import InputError
+from pigfem.core.sealing_disk import SealingDisk
 from pigfem.flow.pressure_drop import TABLE_8_1, WATER, BypassGeometry, Fluid, bypass_dp
 
 __all__ = [
@@ -60,13 +61,28 @@ class PigDesign:
         Bore roughness [m] (Table 8.1: 1e-6).
     deflector_diameter, deflector_gap : float or None
         Deflector disk diameter and gap [m] of a disk bypass pig (both or neither).
+
+    Notes
+    -----
+    The pipe follows from the oversize (thesis Eq. 2.1), :math:`D = 2 r_s / (1 + \\delta)`;
+    the bypass is scaled from thesis Table 8.1 unless given.
+
+    Examples
+    --------
+    Four Baker Hughes disks at 2 % oversize with a 20 mm bypass:
+
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.flow.balance import PigDesign
+    >>> pig = PigDesign(get_disk("bh-53"), 4, 2.0, E=17.76e6, bypass_diameter=0.02)
+    >>> round(pig.pipe_diameter, 4), round(pig.bypass.L, 4), pig.bypass_kind
+    (0.3167, 0.584, 'plain')
     """
 
     disk: SealingDisk
     n_disks: int
     oversize_pct: float
     E: float
-    nu: float = 0.45
+    nu: float = NU_THESIS
     correction: float = 1.0
     bypass_diameter: float = 0.0
     bypass_length: float | None = None
@@ -131,6 +147,15 @@ def driving_pressure(n_disks: int, ffriction, pipe_diameter: float):
 
     .. math:: \\Delta P \\frac{\\pi D^2}{4} = N F_{friction} \\pi D
               \\;\\Rightarrow\\; \\Delta P = \\frac{4 N F_{friction}}{D}
+
+    Examples
+    --------
+    Four disks with 300 N/m friction each in a 0.3 m pipe, and Cordell's K of that pig:
+
+    >>> from pigfem.flow.balance import cordell_K, driving_pressure
+    >>> dp = driving_pressure(4, 300.0, 0.3)
+    >>> round(float(dp)), round(float(cordell_K(dp, 0.3)))
+    (16000, 4800)
     """
     return 4.0 * n_disks * np.asarray(ffriction, dtype=float) / pipe_diameter
 
@@ -150,12 +175,39 @@ def cordell_K(dp, pipe_diameter: float):
     .. math:: K = \\Delta P D = 4 N F_{friction}
 
     A constant K is a constant friction per metre of circumference.
+
+    Examples
+    --------
+    >>> from pigfem.flow.balance import cordell_K
+    >>> round(float(cordell_K(16000.0, 0.3)))  # = 4 N Ffriction for 4 disks at 300 N/m
+    4800
     """
     return np.asarray(dp, dtype=float) * pipe_diameter
 
 
 def oversize_for_pipe_diameter(disk: SealingDisk, pipe_diameter: float) -> float:
-    """Oversize [%] of ``disk`` in a pipe of inner diameter ``pipe_diameter`` [m]."""
+    """Oversize [%] of ``disk`` in a pipe of inner diameter ``pipe_diameter`` [m].
+
+    Parameters
+    ----------
+    disk : SealingDisk
+        Geometry [m].
+    pipe_diameter : float
+        Pipe inner diameter D [m].
+
+    Notes
+    -----
+    Thesis Eq. 2.1 with ``r = D/2``: :math:`\\delta = (r_s - r) / r`.
+
+    Examples
+    --------
+    The Baker Hughes disk in a 12 in (0.3048 m) pipe:
+
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.flow.balance import oversize_for_pipe_diameter
+    >>> round(oversize_for_pipe_diameter(get_disk("bh-53"), 0.3048), 3)
+    5.971
+    """
     if not (math.isfinite(pipe_diameter) and pipe_diameter > 0.0):
         raise InputError(f"pipe diameter must be finite and > 0 m, got {pipe_diameter}")
     return float(disk.oversize_pct(0.5 * pipe_diameter))
@@ -166,11 +218,29 @@ def resolve_oversize(
 ) -> float:
     """The oversize [%] from an oversize, a pipe diameter [m], or both (then they must agree).
 
+    Parameters
+    ----------
+    disk : SealingDisk
+        Geometry [m].
+    oversize_pct : float, optional
+        Oversize [%].
+    pipe_diameter : float, optional
+        Pipe inner diameter D [m].
+
     Raises
     ------
     InputError
         If neither is given, or both and ``D`` differs from ``2 rs / (1 + delta)`` by more
         than ``PIPE_DIAMETER_RTOL``.
+
+    Examples
+    --------
+    A 6 % oversize and a 12 in pipe agree for the Baker Hughes disk (to 1e-3 in ``D``):
+
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.flow.balance import resolve_oversize
+    >>> resolve_oversize(get_disk("bh-53"), 6.0, pipe_diameter=0.3048)
+    6.0
     """
     if oversize_pct is None and pipe_diameter is None:
         raise InputError("give the oversize or the pipe diameter")
@@ -220,6 +290,16 @@ def stuck_bypass_diameter(
 
     The left side falls monotonically with ``d`` (for a fixed deflector), so Brent's
     method on ``(0, D]`` finds the one root.
+
+    Examples
+    --------
+    A pig that needs 5 kPa sticks in a 1 m/s flow from a 174 mm bypass on; at 10 Pa never:
+
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.flow.balance import PigDesign, stuck_bypass_diameter
+    >>> pig = PigDesign(get_disk("bh-53"), 4, 2.0, E=17.76e6, bypass_diameter=0.02)
+    >>> round(stuck_bypass_diameter(pig, 5000.0, 1.0), 3), stuck_bypass_diameter(pig, 10.0, 1.0)
+    (0.174, None)
     """
     from dataclasses import replace
 

@@ -97,6 +97,18 @@ def bypass_pig_velocity(
     The bypass loss grows monotonically with the relative velocity, so the root is unique
     (Brent's method). A closed bypass gives ``upig = umix``; if even the whole flow through
     the bypass (``upig = 0``) gives less than ``dp_drive``, the pig is stuck.
+
+    Examples
+    --------
+    The Table 8.1 pig in a 2 m/s water flow, needing 500 Pa, or 300 kPa, to move:
+
+    >>> from pigfem.flow import TABLE_8_1, bypass_pig_velocity
+    >>> s = bypass_pig_velocity(500.0, 2.0, TABLE_8_1)
+    >>> s.stuck, round(s.pig_velocity, 3), s.dp
+    (False, 1.903, 500.0)
+    >>> s = bypass_pig_velocity(3e5, 2.0, TABLE_8_1)
+    >>> s.stuck, s.pig_velocity, round(s.dp / 1e3)
+    (True, 0.0, 204)
     """
     from scipy.optimize import brentq
 

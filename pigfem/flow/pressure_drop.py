@@ -186,6 +186,18 @@ def reynolds_number(velocity, diameter: float, fluid: Fluid):
         Bore diameter [m].
     fluid : Fluid
         Density [kg/m^3] and viscosity [Pa s].
+
+    Notes
+    -----
+    .. math:: Re = \\frac{\\rho u d}{\\eta}
+
+    Examples
+    --------
+    Water at 1 m/s in the 32 mm bypass of thesis Table 8.1:
+
+    >>> from pigfem.flow import WATER, reynolds_number
+    >>> round(float(reynolds_number(1.0, 0.032, WATER)))
+    31936
     """
     return fluid.rho * np.asarray(velocity, dtype=float) * diameter / fluid.viscosity
 
@@ -216,6 +228,14 @@ def churchill_fanning(re, rel_roughness):
 
     Evaluated in logarithms (``logaddexp``) so that neither ``(8/Re)**12`` at tiny ``Re``
     nor ``B`` overflows; the result is the same expression to round-off.
+
+    Examples
+    --------
+    The laminar limit ``16/Re`` and a smooth turbulent bore:
+
+    >>> from pigfem.flow import churchill_fanning
+    >>> round(churchill_fanning(100.0, 0.0), 6), round(churchill_fanning(1e5, 0.0), 5)
+    (0.16, 0.00447)
     """
     re = np.asarray(re, dtype=float)
     eps = np.asarray(rel_roughness, dtype=float)
@@ -245,6 +265,12 @@ def churchill_darcy(re, rel_roughness):
     Notes
     -----
     .. math:: f_D = 4 f_F  \\quad \\text{(thesis Eq. 8.1 gives } f_F\\text{)}
+
+    Examples
+    --------
+    >>> from pigfem.flow import churchill_darcy
+    >>> round(churchill_darcy(100.0, 0.0), 6), round(churchill_darcy(1e5, 0.0), 5)
+    (0.64, 0.01787)
     """
     return 4.0 * churchill_fanning(re, rel_roughness)
 
@@ -263,6 +289,12 @@ def contraction_idelchik(area_ratio):
     on the bypass velocity; it tends to the sharp-entrance value 0.5 as ``A1/A0 -> 0``:
 
     .. math:: \\zeta_c = 0.5\\,(1 - A_1/A_0)^{0.75}
+
+    Examples
+    --------
+    >>> from pigfem.flow import TABLE_8_1, contraction_idelchik
+    >>> contraction_idelchik(0.0), round(contraction_idelchik(TABLE_8_1.area_ratio), 4)
+    (0.5, 0.4568)
     """
     a = _area_ratio(area_ratio)
     return 0.5 * (1.0 - a) ** 0.75
@@ -281,6 +313,12 @@ def expansion_borda_carnot(area_ratio):
     Last term of thesis Eq. 8.4, on the bypass velocity:
 
     .. math:: \\zeta_e = (1 - A_1/A_0)^2
+
+    Examples
+    --------
+    >>> from pigfem.flow import TABLE_8_1, expansion_borda_carnot
+    >>> expansion_borda_carnot(0.0), round(expansion_borda_carnot(TABLE_8_1.area_ratio), 4)
+    (1.0, 0.7859)
     """
     a = _area_ratio(area_ratio)
     return (1.0 - a) ** 2
@@ -308,6 +346,14 @@ def deflector_disk_loss(d: float, dplate: float, wplate: float) -> float:
     ``b = (dplate - d)/2``, the form of Idelchik's disk-valve resistance. The thesis does not
     give a range of validity; Table 8.1 has ``b/d = 0.056``, ``w/d = 0.35``. It replaces the
     expansion term (the jet turns at the disk instead of expanding straight on).
+
+    Examples
+    --------
+    Thesis Table 8.1's deflector disk:
+
+    >>> from pigfem.flow import deflector_disk_loss
+    >>> round(deflector_disk_loss(0.032, dplate=0.0356, wplate=0.0112), 4)
+    1.6403
     """
     _check_positive("bypass diameter d", d)
     _check_positive("deflector disk diameter dplate", dplate)
@@ -350,6 +396,15 @@ def bypass_cd(geometry: BypassGeometry, re, *, kind: str = "plain", friction_on:
     Reynolds number and roughness are on ``d``, so pigfem uses ``L/d`` for both kinds;
     ``friction_on="pipe"`` reproduces the printed Eq. 8.4 (4-7 % lower ``Cd`` for
     Table 8.1).
+
+    Examples
+    --------
+    Thesis Table 8.1 at a bypass Reynolds number of 1e5:
+
+    >>> from pigfem.flow import TABLE_8_1, bypass_cd
+    >>> plain, disk = bypass_cd(TABLE_8_1, 1e5), bypass_cd(TABLE_8_1, 1e5, kind="disk")
+    >>> round(float(plain), 3), round(float(disk), 3)
+    (1.342, 2.196)
     """
     if kind not in KINDS:
         raise InputError(f"bypass kind must be one of {KINDS}, got {kind!r}")
@@ -402,6 +457,15 @@ def bypass_pressure_drop(
     Thesis Eq. 8.6:
 
     .. math:: \\Delta P = \\tfrac12 \\rho C_d u^2
+
+    Examples
+    --------
+    The disk bypass pig of thesis Table 8.1 in water at 1 and 2 m/s in the bypass:
+
+    >>> from pigfem.flow import TABLE_8_1, bypass_pressure_drop
+    >>> drop = bypass_pressure_drop(TABLE_8_1, velocity=[1.0, 2.0], kind="disk")
+    >>> [round(c, 3) for c in drop.cd.tolist()], [round(p) for p in drop.dp.tolist()]
+    ([2.224, 2.206], [1110, 4402])
     """
     if (re is None) == (velocity is None):
         raise InputError("give exactly one of re and velocity")
@@ -447,6 +511,14 @@ def bypass_dp(
 
     .. math:: \\Delta P = \\tfrac12 \\rho C_d u^2
               = \\tfrac12 \\rho C_d \\frac{A_0^2}{A_1^2} (u_{mix} - u_{pig})^2
+
+    Examples
+    --------
+    0.5 m/s relative to the Table 8.1 pig is 4.4 m/s in its bypass (``A1/A0 = 0.1135``):
+
+    >>> from pigfem.flow import TABLE_8_1, bypass_dp
+    >>> round(bypass_dp(TABLE_8_1, 0.5)), round(TABLE_8_1.area_ratio, 4)
+    (12939, 0.1135)
     """
     w = float(relative_velocity)
     if w == 0.0:

@@ -91,6 +91,23 @@ def fd_pressure(x, h, eta, u, p_in, p_out):
         Viscosity [Pa s] and surface velocity sum [m/s].
     p_in, p_out : float
         Boundary pressures [Pa].
+
+    Notes
+    -----
+    Thesis Eq. E.4 (:func:`fd_rows`); first order, so about 1 % off the App. E.2 linear
+    slider on 100 nodes, where :func:`~pigfem.lubrication.reynolds.reynolds_pressure` is
+    within 1e-4.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pigfem.lubrication.fixed_point import fd_pressure
+    >>> from pigfem.lubrication.reynolds import slider_pressure
+    >>> x = np.linspace(0.0, 1.0, 100)
+    >>> p = fd_pressure(x, 2e-3 - 1e-3 * x, eta=1e-3, u=5.0, p_in=0.0, p_out=0.0)
+    >>> exact = slider_pressure(x, 1.0, h0=1e-3, h1=2e-3, u=5.0, eta=1e-3)
+    >>> round(float(np.abs(p - exact).max() / exact.max()), 3)
+    0.011
     """
     from pigfem.lubrication.reynolds import solve_rows
 
@@ -142,19 +159,31 @@ def fixed_point_solve(
     crit : float
         Stop when the largest pressure imbalance is below this [Pa].
     relax : float
-        Initial ``RELAX``.
+        Initial ``RELAX`` [-].
     guess : float
         Initial film ``h = ho + guess sigma`` [-].
     time_budget : float
         Wall-time cap [s]; the result then says ``converged=False``.
+    max_iter : int
+        Iteration cap.
     scheme : {"thesis", "fv"}
-        Reynolds discretization used for ``Pf``.
+        Reynolds discretization used for ``Pf``: :func:`fd_pressure` or
+        :func:`~pigfem.lubrication.reynolds.reynolds_pressure`.
 
     Notes
     -----
     Eq. 5.22:
 
     .. math:: h^{n+1} = h^n + (P_f^n + P_a^n - P_t^n)\\frac{(1-\\nu^2)\\,a}{1.013\\,E\\,RELAX}
+
+    Examples
+    --------
+    Thesis Table 5.1 at 1 m/s on a coarse 50-node mesh, to the thesis's 1 Pa:
+
+    >>> from pigfem.lubrication import EHLParams, fixed_point_solve
+    >>> res = fixed_point_solve(EHLParams(), 1.0, n_nodes=50)
+    >>> res.converged, res.imbalance < 1.0, res.x.size
+    (True, True, 50)
     """
     from pigfem.lubrication.footprint import geometry_of, graded_mesh
     from pigfem.lubrication.reynolds import reynolds_pressure

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pigfem.core.constants import E_THESIS, NU_THESIS
 from pigfem.core.errors import InputError
 
 __all__ = [
@@ -58,13 +59,35 @@ class EHLParams:
         Viscosity [Pa s].
     dp : float
         Pressure drop over the gap, ``Pf(a-)`` [Pa] (``Pf(a+) = 0``).
+
+    Notes
+    -----
+    Asperity pressure of the Greenwood-Williamson model (thesis Eq. 5.14, App. D.3), with
+    :math:`E^* = E / (1 - \\nu^2)`:
+
+    .. math:: P_a(h) = \\tfrac{\\sqrt 2}{2} K_s E^* e^{-h/\\sigma}
+
+    Examples
+    --------
+    Thesis Table 5.1, or the wall force and arc angle of a wall force result:
+
+    >>> from pigfem.analytical import wall_force
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.lubrication import EHLParams
+    >>> p = EHLParams()
+    >>> p.fwall, p.beta, round(p.E_star / 1e6, 4), round(float(p.asperity_pressure0) / 1e3, 1)
+    (410.0, 0.6929, 15.3605, 124.9)
+    >>> wf = wall_force(get_disk("bh-53", chamfer=0.001), 1.0, E=12.25e6, nu=0.45, mu=0.9)
+    >>> q = EHLParams.from_wall_force(wf, chamfer=0.001)
+    >>> round(q.fwall), round(q.beta, 4), q.E
+    (410, 0.6929, 12250000.0)
     """
 
     fwall: float = 410.0
     beta: float = 0.6929
     chamfer: float = 0.005
-    E: float = 12.25e6
-    nu: float = 0.45
+    E: float = E_THESIS
+    nu: float = NU_THESIS
     Ks: float = 0.0115
     sigma: float = 6.7e-6
     mu_dry: float = 0.9
@@ -159,6 +182,15 @@ def contact_geometry(wall, beta=None, *, chamfer: float, E: float, nu: float):
     one is the ``+`` root, :math:`\\delta_o = (C_1 s - 2c + \\sqrt{(C_1 s - 2c)^2 + 4 s C_1 c})
     / (2s)`, which gives :math:`\\delta_o = C_1` at :math:`c = 0`. Eq. 5.11 as printed takes
     the ``-`` root, which is negative (or zero at ``c = 0``) -- a sign slip of the text.
+
+    Examples
+    --------
+    The footprint of thesis Table 5.1 (lengths in micrometres and millimetres):
+
+    >>> from pigfem.lubrication import contact_geometry
+    >>> g = contact_geometry(410.0, 0.6929, chamfer=0.005, E=12.25e6, nu=0.45)
+    >>> round(g.delta_o * 1e6, 2), round(g.a_minus * 1e6, 2), round(g.a_plus * 1e3, 4)
+    (13.21, -10.97, 5.0159)
     """
     if beta is None:
         if not (hasattr(wall, "fwall") and hasattr(wall, "beta")):
@@ -200,6 +232,21 @@ def graded_mesh(geom: ContactGeometry, n_nodes: int) -> np.ndarray:
     ``a-, 0, c, a+`` (nodes sit exactly on these kinks of ``ho``), ``eps`` a twentieth of the
     shorter wedge and ``L`` the footprint length: logarithmic clustering, smooth inside each
     zone.
+
+    Parameters
+    ----------
+    geom : ContactGeometry
+        The footprint [m].
+    n_nodes : int
+        Number of nodes, >= 8.
+
+    Examples
+    --------
+    >>> from pigfem.lubrication import contact_geometry, graded_mesh
+    >>> g = contact_geometry(410.0, 0.6929, chamfer=0.005, E=12.25e6, nu=0.45)
+    >>> x = graded_mesh(g, 50)
+    >>> x.size, bool(x[0] == g.a_minus and x[-1] == g.a_plus), 0.0 in x, g.chamfer in x
+    (50, True, True, True)
     """
     n_nodes = int(n_nodes)
     if n_nodes < 8:
@@ -244,6 +291,25 @@ def dry_film_height(params: EHLParams, x=None, geom: ContactGeometry | None = No
     :math:`\\bar h = h/\\sigma`, :math:`K\\sigma\\bar h + K d = P_{a0} e^{-\\bar h}` gives
     :math:`\\bar h = W\\big((P_{a0}/K\\sigma) e^{d/\\sigma}\\big) - d/\\sigma` (Lambert W),
     evaluated as the root of :math:`e^v + v = L` with :math:`w = e^v` to avoid overflow.
+
+    Parameters
+    ----------
+    params : EHLParams
+        Model inputs.
+    x : array_like, optional
+        Nodes on ``[a-, a+]`` [m]; default a 400-node :func:`graded_mesh`.
+    geom : ContactGeometry, optional
+        The footprint of ``params`` (computed when not given).
+
+    Examples
+    --------
+    Table 5.1: the dry film lies between about 0.3 and 1.1 roughness heights:
+
+    >>> from pigfem.lubrication import EHLParams, dry_film_height
+    >>> p = EHLParams()
+    >>> h = dry_film_height(p)
+    >>> round(float(h.min() / p.sigma), 2), round(float(h.max() / p.sigma), 2)
+    (0.29, 1.05)
     """
     geom = geom or geometry_of(params)
     if x is None:

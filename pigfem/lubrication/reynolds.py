@@ -53,6 +53,14 @@ def couette_poiseuille_flux(h_face, dpdx_face, eta, u):
     Integrating the Couette-Poiseuille velocity profile over the gap (thesis Eq. E.1-E.2):
 
     .. math:: q = -\\frac{h^3}{12\\eta}\\frac{dP}{dx} + \\frac{u h}{2}
+
+    Examples
+    --------
+    Pure Couette flow through a 1 mm gap at a velocity sum of 5 m/s [m^2/s]:
+
+    >>> from pigfem.lubrication import couette_poiseuille_flux
+    >>> round(float(couette_poiseuille_flux(1e-3, 0.0, eta=1e-3, u=5.0)), 6)
+    0.0025
     """
     h_face = np.asarray(h_face, dtype=float)
     return -(h_face**3) / (12.0 * eta) * np.asarray(dpdx_face, dtype=float) + 0.5 * u * h_face
@@ -90,6 +98,19 @@ def reynolds_pressure(x, h, eta, u, p_in, p_out):
     Finite volume about node ``i``: :math:`q_{i+1/2} - q_{i-1/2} = 0` with
     :math:`q_{i+1/2} = -\\frac{h_m^3}{12\\eta}\\frac{P_{i+1}-P_i}{x_{i+1}-x_i} + \\frac{u h_m}{2}`,
     :math:`h_m = (h_i + h_{i+1})/2`. The system is tridiagonal (LAPACK ``gbsv``).
+
+    Examples
+    --------
+    The linear slider of thesis App. E.2 (L = 1 m, h from 2 mm to 1 mm, U = 5 m/s,
+    eta = 1e-3 Pa s, 100 nodes) against its closed form, peak 1250 Pa:
+
+    >>> import numpy as np
+    >>> from pigfem.lubrication import reynolds_pressure, slider_pressure
+    >>> x = np.linspace(0.0, 1.0, 100)
+    >>> p = reynolds_pressure(x, 2e-3 - 1e-3 * x, eta=1e-3, u=5.0, p_in=0.0, p_out=0.0)
+    >>> exact = slider_pressure(x, 1.0, h0=1e-3, h1=2e-3, u=5.0, eta=1e-3)
+    >>> round(float(p.max())), bool(np.abs(p - exact).max() < 1e-4 * exact.max())
+    (1250, True)
     """
     x = np.asarray(x, dtype=float)
     h = np.asarray(h, dtype=float)
@@ -146,6 +167,14 @@ def slider_pressure(x, length, h0, h1, u, eta):
 
     .. math:: P = \\frac{6\\eta u L}{h_0^2}
               \\frac{(n-1)(1-\\bar x)\\bar x}{(n+1)(n - n\\bar x + \\bar x)^2}
+
+    Examples
+    --------
+    The App. E.2 slider peaks at :math:`\\bar x = n / (n + 1) = 2/3`:
+
+    >>> from pigfem.lubrication import slider_pressure
+    >>> round(float(slider_pressure(2.0 / 3.0, 1.0, h0=1e-3, h1=2e-3, u=5.0, eta=1e-3)), 6)
+    1250.0
     """
     if not (length > 0 and h0 > 0 and h1 > 0 and eta > 0):
         raise InputError("slider length, h0, h1 and eta must be > 0")
@@ -170,7 +199,7 @@ def fitting_weight(pe):
     Parameters
     ----------
     pe : numpy.ndarray
-        Cell Peclet numbers (>= 0).
+        Cell Peclet numbers [-] (>= 0).
 
     Notes
     -----
@@ -180,6 +209,16 @@ def fitting_weight(pe):
 
     .. math:: \\theta = \\coth(Pe/2) - 2/Pe,\\qquad
               \\theta' = 2/Pe^2 - \\tfrac12 \\sinh^{-2}(Pe/2)
+
+    Examples
+    --------
+    Central for small Peclet numbers, upwind for large ones:
+
+    >>> import numpy as np
+    >>> from pigfem.lubrication.reynolds import fitting_weight
+    >>> theta, _ = fitting_weight(np.array([1e-3, 1.0, 1e3]))
+    >>> [round(v, 4) for v in theta.tolist()]
+    [0.0002, 0.164, 0.998]
     """
     pe = np.asarray(pe, dtype=float)
     small = pe < 1e-2

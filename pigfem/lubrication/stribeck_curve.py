@@ -61,7 +61,7 @@ def stribeck(
     speeds : array_like, optional
         Increasing pig speeds [m/s] (default 50 points from 1e-3 to 1e2, five decades).
     n_nodes : int
-        Mesh size.
+        Mesh size (nodes of the :func:`~pigfem.lubrication.footprint.graded_mesh`).
     rtol : float, optional
         Relative residual per point (default :data:`pigfem.lubrication.ehl.RTOL`).
 
@@ -75,6 +75,17 @@ def stribeck(
     :func:`solve_ehl`'s own starts and continuation. Lubrication parameter (Fig. 5.7):
 
     .. math:: \\Lambda = \\eta u / F_{wall}\\quad [\\mathrm{m}]
+
+    Examples
+    --------
+    Three speeds of thesis Table 5.1's contact on a coarse mesh: the friction falls as the
+    film builds up.
+
+    >>> import numpy as np
+    >>> from pigfem.lubrication import stribeck
+    >>> curve = stribeck(speeds=[0.1, 1.0, 10.0], n_nodes=100)
+    >>> [round(v, 2) for v in curve.mu.tolist()], bool(np.all(np.diff(curve.mu) < 0))
+    ([1.03, 1.02, 0.96], True)
     """
     from pigfem.lubrication.ehl import RTOL, film_height_mean, solve_ehl
 

@@ -12,13 +12,13 @@ Three geometries, all in the meridian / plane-strain plane with coordinate 0 = `
 - :func:`rectangle_mesh`: ``L x h`` from an origin with ``left``, ``right``, ``bottom``,
   ``top`` (cantilever; with an origin ``(ri, 0)`` the thick-cylinder section of Lame).
 
-Meshes are first order (scikit-fem 12 keeps the boundary tags of first-order gmsh meshes
-only, PLATFORM.md); the FEM puts ``ElementTriP2`` on them, and ``half_cylinder_mesh(...,
-order=2)`` returns a ``MeshTri2`` with its arc mid-edge nodes on the circle. Conversion reads
-the gmsh API directly (nodes, elements, the line elements of each physical curve) and matches
-boundary segments to ``mesh.facets`` (:mod:`pigfem.mesh.data`), so no tag passes through a
-file; ``MeshResult.write`` gives ``.msh`` files that ``skfem.MeshTri.load`` reads back with
-the same boundaries.
+Meshes are first order (scikit-fem 12.0 keeps the boundary tags of first-order gmsh meshes
+only and drops those of second-order ones); the FEM puts ``ElementTriP2`` on them, and
+``half_cylinder_mesh(..., order=2)`` returns a ``MeshTri2`` with its arc mid-edge nodes on the
+circle. Conversion reads the gmsh API directly (nodes, elements, the line elements of each
+physical curve) and matches boundary segments to ``mesh.facets`` (:mod:`pigfem.mesh.data`),
+so no tag passes through a file; ``MeshResult.write`` gives ``.msh`` files that
+``skfem.MeshTri.load`` reads back with the same boundaries.
 
 A mesh is cached as one ``.npz`` in ``meshes/`` (or ``$PIGFEM_MESH_CACHE``, or the
 ``cache_dir`` argument) keyed by a hash of the geometry, the sizes, the gmsh version (read
@@ -76,7 +76,7 @@ def disk_mesh(
 
     Parameters
     ----------
-    disk : pigfem.core.disk.SealingDisk
+    disk : pigfem.core.sealing_disk.SealingDisk
         Geometry: ``rs``, ``ri``, ``t`` [m], ``clamping`` [-] (``rp = clamping rs``),
         ``chamfer`` [m].
     size : float, optional
@@ -98,7 +98,7 @@ def disk_mesh(
 
     Notes
     -----
-    THESIS.md section 0 (thesis Fig. 3.3, Eq. 3.5, 4.1-4.2): ``rp = zeta rs``. The pig
+    Thesis Ch. 2.1.3, Fig. 3.3, 3.6, Eq. 3.5, 4.1-4.2: ``rp = zeta rs``. The pig
     travels to ``+z``; the rim trails (bends to ``-z``), so the front rim corner touches the
     wall and wears: that is where the chamfer is. The spacer clamps ``ri <= r <= rp`` on
     both faces. A cut parallel to the wall at rim rotation :math:`\\beta` lies
@@ -365,7 +365,7 @@ def _run_gmsh(spec):
         finally:
             if owner:
                 gmsh.finalize()
-            else:  # leave a caller's gmsh session as it was
+            else:  # leave the caller's gmsh state as it was
                 gmsh.model.remove()
                 gmsh.option.setNumber("General.Terminal", terminal)
 

@@ -1,17 +1,166 @@
 """The pages of the verification report: Markdown and self-contained HTML (figures embedded
-as base64 PNG), built from the case runs by :func:`pigfem.report.build.write_report`."""
+as base64 PNG), built from the case runs by :func:`pigfem.report.build.write_report`.
+
+The texts of a case (description, source, tolerance reason, result quantities, sources and
+notes) are written in reStructuredText/numpydoc inline markup; :func:`rst_inline_to_html`
+and :func:`rst_inline_to_markdown` render it on the two pages.
+"""
 
 from __future__ import annotations
 
 import base64
 import html
 import math
-from collections.abc import Sequence
+import re
+from collections.abc import Collection, Sequence
 from pathlib import Path
 
 from pigfem.verify.case import CaseRun
 
-__all__ = ["format_value", "html_page", "markdown_page"]
+__all__ = [
+    "format_value",
+    "html_page",
+    "markdown_page",
+    "rst_blocks_to_html",
+    "rst_inline_to_html",
+    "rst_inline_to_markdown",
+]
+
+# rst inline markup recognition rules (simplified): an emphasis start-string follows the
+# start of text, whitespace or opening punctuation and precedes a non-space; the end-string
+# follows a non-space and precedes the end, whitespace or punctuation. So ``E* I`` and
+# ``u_r = a * b`` stay plain text, as docutils leaves them.
+_BEFORE = r"(?:^|(?<=[\s\-:/'\"<(\[{]))"
+_AFTER = r"(?=$|[\s\-.,:;!?)\]}'\"/>])"
+_INLINE = re.compile(
+    r"(?s:``(?P<literal>\S(?:.*?\S)??)``)"
+    r"|:(?:py:)?(?P<role>[a-z]+):`(?P<target>[^`]+)`"
+    rf"|{_BEFORE}\*\*(?P<strong>[^\s*](?:[^*]*?[^\s*])?)\*\*{_AFTER}"
+    rf"|{_BEFORE}\*(?P<emph>[^\s*](?:[^*]*?[^\s*])?)\*{_AFTER}"
+    rf"|{_BEFORE}`(?P<cite>[^`\s](?:[^`]*?[^`\s])?)`{_AFTER}",
+    re.MULTILINE,
+)
+#: roles whose text is a Python object name (``~`` keeps its last component)
+_PY_ROLES = frozenset(
+    ("func", "class", "mod", "data", "meth", "attr", "obj", "exc", "const", "any")
+)
+#: roles shown as plain words (cross-references to text, not to code)
+_TEXT_ROLES = frozenset(("ref", "doc", "term", "numref"))
+
+
+def _role_text(role: str, target: str) -> str:
+    """The text Sphinx shows for a role: the title of ``title <target>``, the last component
+    of ``~a.b.C``, the target itself otherwise (a formula as written)."""
+    if role == "math":
+        return target
+    m = re.fullmatch(r"(?s)(.*?)\s*<([^<>]*)>", target)
+    if m and m.group(1):
+        return m.group(1)
+    target = target.lstrip("!")
+    if role in _PY_ROLES and target.startswith("~"):
+        return target[1:].rsplit(".", 1)[-1]
+    return target
+
+
+def _inline_tokens(text: str):
+    """Split ``text`` into ``(kind, content)`` with kind plain, code, text, strong, emph."""
+    pos = 0
+    for m in _INLINE.finditer(text):
+        if m.start() > pos:
+            yield "plain", text[pos : m.start()]
+        if m.group("literal") is not None:
+            yield "code", m.group("literal")
+        elif m.group("role") is not None:
+            role = m.group("role")
+            kind = "text" if role in _TEXT_ROLES else "code"
+            yield kind, _role_text(role, m.group("target"))
+        elif m.group("strong") is not None:
+            yield "strong", m.group("strong")
+        elif m.group("emph") is not None:
+            yield "emph", m.group("emph")
+        else:  # the default role, single backticks: numpydoc's parameter names
+            yield "code", m.group("cite")
+        pos = m.end()
+    if pos < len(text):
+        yield "plain", text[pos:]
+
+
+_HTML_TAGS = {"code": "code", "strong": "b", "emph": "i"}
+
+
+def rst_inline_to_html(text: str) -> str:
+    """Escaped HTML of rst inline markup: literals and roles as ``<code>``, emphasis.
+
+    Each piece is escaped on its own, so markup characters inside a literal are shown as
+    written and ``<``, ``&`` and ``>`` anywhere are safe.
+
+    Examples
+    --------
+    >>> rst_inline_to_html("see :class:`~pigfem.fem.disk.tip.DiskModel` at ``a < b``")
+    'see <code>DiskModel</code> at <code>a &lt; b</code>'
+    """
+    out = []
+    for kind, content in _inline_tokens(text):
+        tag = _HTML_TAGS.get(kind)
+        body = html.escape(content)
+        out.append(f"<{tag}>{body}</{tag}>" if tag else body)
+    return "".join(out)
+
+
+def _md_code(content: str) -> str:
+    # a backtick inside needs a longer fence, and a space if it touches the fence
+    if "`" not in content:
+        return f"`{content}`"
+    pad = " " if content.startswith("`") or content.endswith("`") else ""
+    return f"``{pad}{content}{pad}``"
+
+
+def rst_inline_to_markdown(text: str) -> str:
+    """Markdown of rst inline markup: literals and roles as backtick code spans.
+
+    Examples
+    --------
+    >>> rst_inline_to_markdown("solved by :func:`pigfem.bem.solve` with ``nu = 0.5``")
+    'solved by `pigfem.bem.solve` with `nu = 0.5`'
+    """
+    out = []
+    for kind, content in _inline_tokens(text):
+        if kind == "code":
+            out.append(_md_code(content))
+        elif kind == "strong":
+            out.append(f"**{content}**")
+        elif kind == "emph":
+            out.append(f"*{content}*")
+        else:
+            out.append(content)
+    return "".join(out)
+
+
+def rst_blocks_to_html(text: str) -> str:
+    """HTML of an rst text of several blocks (a case description that is a docstring).
+
+    Blocks are separated by blank lines: a block of ``- `` items becomes a list, an indented
+    block (a displayed formula) keeps its lines, any other block is a paragraph.
+    """
+    parts = []
+    for block in re.split(r"\n\s*\n", text.strip("\n")):
+        lines = block.splitlines()
+        if not block.strip():
+            continue
+        if lines[0].lstrip().startswith("- "):
+            items = re.split(r"(?m)^\s*- ", block)
+            lis = "".join(f"<li>{rst_inline_to_html(i.strip())}</li>" for i in items if i.strip())
+            parts.append(f"<ul>{lis}</ul>")
+        elif all(ln.startswith((" ", "\t")) for ln in lines if ln.strip()):
+            parts.append(f"<pre>{html.escape(_dedent(lines))}</pre>")
+        else:
+            parts.append(f"<p>{rst_inline_to_html(block.strip())}</p>")
+    return "\n".join(parts)
+
+
+def _dedent(lines: list[str]) -> str:
+    n = min(len(ln) - len(ln.lstrip()) for ln in lines if ln.strip())
+    return "\n".join(ln[n:] for ln in lines)
 
 
 def format_value(v) -> str:
@@ -77,6 +226,9 @@ def _summary_rows(runs: Sequence[CaseRun]) -> list[tuple[bool, list[str]]]:
     return rows
 
 
+#: columns of the results table written by the cases (quantity, source): rst markup
+_HEAD_RST = (1, 4)
+
 _GLANCE = [
     "case",
     "what is checked",
@@ -86,6 +238,10 @@ _GLANCE = [
     "verdict",
     "time [s]",
 ]
+
+
+#: the case title column of the glance table
+_GLANCE_RST = (1,)
 
 
 def _glance_rows(runs: Sequence[CaseRun], cases) -> list[tuple[bool, list[str]]]:
@@ -124,6 +280,11 @@ _LEGEND = (
 )
 
 
+_STAB_HEAD = ["case", "model", "input", "outcome", "detail", "iterations", "time [s]"]
+#: model and inputs are written by the cases; a detail may be an exception message, verbatim
+_STAB_RST = (1, 2)
+
+
 def _stability_rows(runs: Sequence[CaseRun]) -> list[tuple[bool, list[str]]]:
     return [
         (
@@ -153,6 +314,12 @@ def _bench_rows(bench: dict | None) -> list[tuple[bool, list[str]]]:
     return rows
 
 
+def _md_row(row: Sequence[str], rst: Collection[int] = ()) -> list[str]:
+    return [
+        (rst_inline_to_markdown(c) if i in rst else c).replace("|", "/") for i, c in enumerate(row)
+    ]
+
+
 def markdown_page(runs, cases, figs, env, level, outdir: Path, extra) -> str:
     """The report as Markdown (figures linked relative to ``outdir``)."""
     n_pass = sum(r.passed for r in runs)
@@ -167,14 +334,13 @@ def markdown_page(runs, cases, figs, env, level, outdir: Path, extra) -> str:
         "|" + "---|" * len(_GLANCE),
     ]
     lines += [
-        "| " + " | ".join(c.replace("|", "/") for c in row) + " |"
-        for _, row in _glance_rows(runs, cases)
+        "| " + " | ".join(_md_row(row, _GLANCE_RST)) + " |" for _, row in _glance_rows(runs, cases)
     ]
     lines += ["", _LEGEND, "", "## All results", ""]
     lines.append("| " + " | ".join(_HEAD) + " |")
     lines.append("|" + "---|" * len(_HEAD))
     for ok, row in _summary_rows(runs):
-        cells = [c.replace("|", "/") for c in row]
+        cells = _md_row(row, _HEAD_RST)
         if ok is False:
             cells = [f"**{c}**" if c else c for c in cells]
         lines.append("| " + " | ".join(cells) + " |")
@@ -184,29 +350,34 @@ def markdown_page(runs, cases, figs, env, level, outdir: Path, extra) -> str:
             "",
             "## Stability matrix",
             "",
-            "| case | model | input | outcome | detail | iterations | time [s] |",
-            "|---|---|---|---|---|---|---|",
+            "| " + " | ".join(_STAB_HEAD) + " |",
+            "|" + "---|" * len(_STAB_HEAD),
         ]
-        lines += ["| " + " | ".join(c.replace("|", "/") for c in row) + " |" for _, row in stab]
+        lines += ["| " + " | ".join(_md_row(row, _STAB_RST)) + " |" for _, row in stab]
     lines += ["", "## Cases", ""]
     for run in runs:
         case = cases.get(run.case)
         verdict = "passed" if run.passed else "FAILED"
         lines += [f"### {run.case} ({verdict}, {run.runtime_s:.2f} s)", ""]
         if case is not None:
+            md = rst_inline_to_markdown
             lines += [
-                f"*{case.title}*",
+                f"*{md(case.title)}*",
                 "",
-                case.description,
+                md(case.description),
                 "",
-                f"Source: {case.source}. Tolerances: {case.tolerance_reason}",
+                f"Source: {md(case.source)}. Tolerances: {md(case.tolerance_reason)}",
                 "",
             ]
         if run.error:
             lines += [f"**Error:** `{run.error}`", ""]
         for p in figs.get(run.case, []):
             lines += [f"![{p.stem}]({p.relative_to(outdir).as_posix()})", ""]
-        notes = [f"- {r.quantity}: {r.note}" for r in run.results if r.note]
+        notes = [
+            f"- {rst_inline_to_markdown(r.quantity)}: {rst_inline_to_markdown(r.note)}"
+            for r in run.results
+            if r.note
+        ]
         if notes:
             lines += ["Notes:", "", *notes, ""]
     if extra["renders"] or extra["render_note"]:
@@ -241,13 +412,15 @@ def _img(path: Path) -> str:
     return f'<img alt="{html.escape(path.stem)}" src="data:image/png;base64,{data}">'
 
 
-def _table(head: Sequence[str], rows: Sequence[tuple[bool, list[str]]]) -> str:
+def _table(
+    head: Sequence[str], rows: Sequence[tuple[bool, list[str]]], rst: Collection[int] = ()
+) -> str:
+    """HTML table; the cells of the columns ``rst`` are rst text, the others verbatim."""
     out = ["<table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>"]
     for ok, row in rows:
         cls = ok if isinstance(ok, str) else ("pass" if ok else "fail")
-        out.append(
-            f'<tr class="{cls}">' + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>"
-        )
+        cells = (rst_inline_to_html(c) if i in rst else html.escape(c) for i, c in enumerate(row))
+        out.append(f'<tr class="{cls}">' + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
     out.append("</table>")
     return "\n".join(out)
 
@@ -262,18 +435,16 @@ def html_page(runs, cases, figs, env, level, extra) -> str:
         f"<h1>pigfem verification report ({html.escape(level)})</h1>",
         f'<p><span class="badge {badge}">{n_pass} of {len(runs)} cases passed</span></p>',
         "<h2>Cases at a glance</h2>",
-        _table(_GLANCE, _glance_rows(runs, cases)),
+        _table(_GLANCE, _glance_rows(runs, cases), _GLANCE_RST),
         f"<p>{html.escape(_LEGEND)}</p>",
         "<h2>All results</h2>",
-        _table(_HEAD, _summary_rows(runs)),
+        _table(_HEAD, _summary_rows(runs), _HEAD_RST),
     ]
     stab = _stability_rows(runs)
     if stab:
         parts += [
             "<h2>Stability matrix</h2>",
-            _table(
-                ["case", "model", "input", "outcome", "detail", "iterations", "time [s]"], stab
-            ),
+            _table(_STAB_HEAD, stab, _STAB_RST),
         ]
     parts.append("<h2>Cases</h2>")
     for run in runs:
@@ -287,10 +458,10 @@ def html_page(runs, cases, figs, env, level, extra) -> str:
         )
         if case is not None:
             parts += [
-                f"<p><i>{html.escape(case.title)}</i></p>",
-                f"<p>{html.escape(case.description)}</p>",
-                f"<p><b>Source:</b> {html.escape(case.source)}. <b>Tolerances:</b> "
-                f"{html.escape(case.tolerance_reason)}</p>",
+                f"<p><i>{rst_inline_to_html(case.title)}</i></p>",
+                rst_blocks_to_html(case.description),
+                f"<p><b>Source:</b> {rst_inline_to_html(case.source)}. <b>Tolerances:</b> "
+                f"{rst_inline_to_html(case.tolerance_reason)}</p>",
             ]
         if run.error:
             parts.append(f'<p style="color:#c00"><b>Error:</b> {html.escape(run.error)}</p>')
@@ -300,7 +471,8 @@ def html_page(runs, cases, figs, env, level, extra) -> str:
             parts.append(
                 "<ul>"
                 + "".join(
-                    f"<li>{html.escape(r.quantity)}: {html.escape(r.note)}</li>" for r in notes
+                    f"<li>{rst_inline_to_html(r.quantity)}: {rst_inline_to_html(r.note)}</li>"
+                    for r in notes
                 )
                 + "</ul>"
             )

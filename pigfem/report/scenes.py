@@ -39,8 +39,8 @@ class Scene:
 
 # ---------------------------------------------------------------- data functions
 def _disk_data(disk="bh-53", oversize_pct=6.0, material=DEFAULT_MATERIAL, mu=0.3):
-    from pigfem.core.disk import get_disk
     from pigfem.core.inputs import material_from
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     d = get_disk(disk)
@@ -61,8 +61,8 @@ def _disk_data(disk="bh-53", oversize_pct=6.0, material=DEFAULT_MATERIAL, mu=0.3
 def _shapes_data(
     disk="bh-53", oversizes=(1.0, 2.0, 3.0, 4.0, 5.0, 6.0), material=DEFAULT_MATERIAL, mu=0.3
 ):
-    from pigfem.core.disk import get_disk
     from pigfem.core.inputs import material_from
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     d = get_disk(disk)

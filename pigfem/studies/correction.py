@@ -121,9 +121,27 @@ def run_case(
         Element size [m] (default of :class:`~pigfem.fem.disk.tip.DiskModel`).
     measure : {"outermost", "load_point"}
         Where the FEM's oversize is measured; the analytical model is evaluated there.
+
+    Returns
+    -------
+    CorrectionCase
+
+    Notes
+    -----
+    Thesis Ch. 3.3: the pointwise ratio :math:`F_{circ}^{FEM} / F_{circ}^{an}` at the
+    oversize the FEM reached (thesis: about 1.45 for 1-6 % oversize).
+
+    Examples
+    --------
+    The Baker Hughes disk at 1 % oversize on a coarse mesh (element size ``t``):
+
+    >>> from pigfem.studies.correction import run_case
+    >>> case = run_case(0.5325, 0.015, oversizes_pct=[1.0], size=0.015)
+    >>> case.failure, round(float(case.ratio[0]), 2)
+    (None, 1.49)
     """
     from pigfem.analytical.wall import wall_force
-    from pigfem.core.disk import get_disk
+    from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 
     t0 = time.perf_counter()
@@ -192,6 +210,18 @@ def correction_study(
     .. math:: C = \\frac{\\sum F_{FEM} F_{an}}{\\sum F_{an}^2},
 
     and it is called constant when every ratio lies within :data:`CONSTANT_BAND` of C.
+
+    Examples
+    --------
+    The thesis's six disks (clamping [-], thickness [m]), and a one-point study of the
+    first on a coarse mesh (the full study takes minutes):
+
+    >>> from pigfem.studies.correction import CASES, correction_study
+    >>> len(CASES), CASES[0]
+    (6, (0.5325, 0.015))
+    >>> study = correction_study(cases=CASES[:1], oversizes_pct=[1.0], size=0.015)
+    >>> round(study.correction_factor, 2), study.constant
+    (1.49, True)
     """
     material_from(material)  # validate before any work
     t0 = time.perf_counter()

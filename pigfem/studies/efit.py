@@ -14,14 +14,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pigfem.core.disk import SealingDisk
+from pigfem.core.constants import E_THESIS, NU_THESIS
 from pigfem.core.errors import InputError
+from pigfem.core.sealing_disk import SealingDisk
 
 __all__ = ["EFit", "fit_linear_E", "linear_material"]
-
-#: the thesis's linear material [Pa] and [-], the trial values of the fit
-E_THESIS = 12.25e6
-NU_THESIS = 0.45
 
 
 @dataclass(frozen=True)
@@ -68,6 +65,12 @@ def linear_material(form: str, E: float, nu: float):
         Young's modulus [Pa].
     nu : float
         Poisson's ratio [-].
+
+    Examples
+    --------
+    >>> from pigfem.studies.efit import linear_material
+    >>> type(linear_material("hencky", 12.25e6, 0.45)).__name__
+    'Hencky'
     """
     from pigfem.core.inputs import material_from
 
@@ -132,6 +135,18 @@ def fit_linear_E(
     ``u`` with :math:`\\lambda \\propto E`, so Fcirc at a fixed oversize scales with ``E``:
 
     .. math:: E_{fit} = E_{trial}\\,F_{circ}^{MR}(\\delta) / F_{circ}^{lin}(\\delta; E_{trial})
+
+    Examples
+    --------
+    pigfem's assumed Mooney-Rivlin disk material at the thesis's 3 % oversize, on a coarse
+    mesh (the thesis found 12.25 MPa for its own, unpublished constants):
+
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.core.materials import default_mooney_rivlin
+    >>> from pigfem.studies.efit import fit_linear_E
+    >>> fit = fit_linear_E(get_disk("bh-53"), default_mooney_rivlin(), size=0.015, refine=0)
+    >>> fit.form, round(fit.E / 1e6, 1)
+    ('svk', 13.2)
     """
     from pigfem.fem.disk.tip import DiskModel, TipLoad
 

@@ -19,8 +19,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from pigfem.core.constants import NU_THESIS
-from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.core.sealing_disk import SealingDisk
 from pigfem.flow.balance import (
     PigDesign,
     cordell_K,
@@ -148,8 +148,21 @@ def ehl_friction(viscosity: float, disk: SealingDisk | None = None, **options) -
 
     Notes
     -----
-    The gap pressure drop of the EHL model is left at its default (Table 5.1: 0); the
-    EHL model's own convergence errors reach the caller as ``ConvergenceError``.
+    The friction coefficient of the Winkler-EHL model (thesis Eq. 5.17-5.20),
+
+    .. math:: \\mu = F_{friction} / F_{wall},
+
+    at the pig speed. The gap pressure drop of the EHL model is left at its default (Table
+    5.1: 0); the EHL model's own convergence errors reach the caller as ``ConvergenceError``.
+
+    Examples
+    --------
+    Water, and the wall force and arc angle of thesis Table 5.1 at 1 m/s:
+
+    >>> from pigfem.studies.pig import ehl_friction
+    >>> mu = ehl_friction(1e-3)
+    >>> round(mu(410.0, 0.6929, 1.0), 2)
+    1.02
     """
     from pigfem.lubrication.ehl import solve_ehl
     from pigfem.lubrication.footprint import EHLParams
@@ -228,6 +241,23 @@ def pig_balance(
     ``mu`` -> wall force and driving pressure -> speed). A stuck pig stops the iteration at
     the ``mu`` of the last moving state: the EHL friction grows as the speed falls
     (Stribeck), so a pig stuck at that ``mu`` stays stuck.
+
+    Examples
+    --------
+    Four Baker Hughes disks at 2 % oversize with the thesis's correction and ``mu = 0.3``,
+    without and with a 20 mm bypass in a 1 m/s flow:
+
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.flow.balance import PigDesign
+    >>> from pigfem.studies.pig import pig_balance
+    >>> pig = PigDesign(get_disk("bh-53"), 4, 2.0, E=12.25e6, correction=1.45)
+    >>> bal = pig_balance(pig, mu=0.3)
+    >>> round(bal.dp_drive / 1e3, 1), round(bal.cordell_K)  # [kPa], [N/m]
+    (29.9, 9455)
+    >>> from dataclasses import replace
+    >>> bal = pig_balance(replace(pig, bypass_diameter=0.02), mu=0.3, mixture_velocity=1.0)
+    >>> bal.stuck, round(bal.pig_velocity, 3)
+    (False, 0.978)
     """
     if (mu is None) == (ehl is None):
         raise InputError("give exactly one of a fixed mu and an EHL friction model")

@@ -326,6 +326,24 @@ def run_sweep(
         The executor broke (a worker process died); rerunning resumes.
     KeyboardInterrupt
         Re-raised after the finished points are on disk and the pending ones cancelled.
+
+    Examples
+    --------
+    A three-point analytical sweep on a one-thread executor into a temporary file; a rerun
+    finds every point on disk:
+
+    >>> import os
+    >>> import tempfile
+    >>> from concurrent.futures import ThreadPoolExecutor
+    >>> from pigfem.sweep import run_sweep
+    >>> spec = {"model": "analytical", "fixed": {"disk": "bh-53", "E": 12.25e6, "mu": 0.3},
+    ...         "grid": {"oversize_pct": [1.0, 2.0, 4.0]}}
+    >>> with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(1) as ex:
+    ...     out = os.path.join(tmp, "sweep.csv")
+    ...     res = run_sweep(spec, executor=ex, out=out, progress=False)
+    ...     again = run_sweep(spec, executor=ex, out=out, progress=False)
+    >>> res.computed, res.failed, [round(r["fwall"]) for r in res.rows], again.skipped
+    (3, 0, [921, 1159, 1602], 3)
     """
     from tqdm import tqdm
 

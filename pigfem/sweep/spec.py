@@ -32,6 +32,25 @@ def point_key(model: str, params: Mapping) -> str:
 
     Integers and floats of equal value hash alike (``1`` and ``1.0``), ``None`` entries are
     left out, and the key does not depend on the order of the parameters.
+
+    Parameters
+    ----------
+    model : str
+        Model name.
+    params : mapping
+        The point's parameters (SI units, as the model takes them).
+
+    Returns
+    -------
+    str
+        The first :data:`KEY_LENGTH` hex digits of the SHA-256.
+
+    Examples
+    --------
+    >>> from pigfem.sweep.spec import point_key
+    >>> a = point_key("analytical", {"oversize_pct": 2, "mu": 0.3, "dp": None})
+    >>> a == point_key("analytical", {"mu": 0.3, "oversize_pct": 2.0}), len(a)
+    (True, 16)
     """
 
     def norm(v):
@@ -141,6 +160,19 @@ def parse_spec(data: Mapping, base: Path | None = None) -> SweepSpec:
     InputError
         Unknown keys, an unknown model or parameter, a wrong type, an empty sweep, a
         parameter given twice, or a first point the model cannot take.
+
+    Examples
+    --------
+    The analytical wall force model of the Baker Hughes disk at three oversizes [%]:
+
+    >>> from pigfem.sweep import parse_spec
+    >>> spec = parse_spec({
+    ...     "model": "analytical",
+    ...     "fixed": {"disk": "bh-53", "E": 12.25e6, "mu": 0.3},
+    ...     "grid": {"oversize_pct": {"start": 1.0, "stop": 3.0, "num": 3}},
+    ... })
+    >>> spec.model.name, spec.axes, [p["oversize_pct"] for _, p in spec.points_list()]
+    ('analytical', ['oversize_pct'], [1.0, 2.0, 3.0])
     """
     where = f" in {base}" if base else ""
     allowed = {"model", "description", "batch", "fixed", "grid", "points", "output", "plot"}

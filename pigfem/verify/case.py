@@ -123,14 +123,26 @@ def compare(
     case, quantity : str
         As in :class:`Result`.
     value, reference : float
-        pigfem's value and the reference.
+        pigfem's value and the reference, in the unit ``quantity`` names.
     tolerance : float
-        Largest accepted error (relative for ``kind="rel"``).
+        Largest accepted error (relative [-] for ``kind="rel"``, else in the unit of
+        ``value``).
     kind : {"rel", "abs"}
         Relative error ``|v - ref| / |ref|`` or absolute ``|v - ref|``.
     **extra
         Further :class:`Result` fields (``resolution``, ``dofs``, ``runtime_s``, ``source``,
         ``note``).
+
+    Notes
+    -----
+    .. math:: e_{rel} = \\frac{|v - v_{ref}|}{|v_{ref}|}, \\qquad e_{abs} = |v - v_{ref}|
+
+    Examples
+    --------
+    >>> from pigfem.verify import compare
+    >>> r = compare("demo", "fwall [N/m]", 411.0, 410.0, 0.01, source="thesis Table 5.1")
+    >>> r.passed, round(r.error, 5), r.verdict
+    (True, 0.00244, 'pass')
     """
     value = float(value)
     reference = float(reference)
@@ -207,6 +219,18 @@ def probe(
         output is always checked.
     describe, iterations : callable, optional
         Turn the output into a one-line detail and an iteration count.
+
+    Examples
+    --------
+    A negative modulus stops the wall force model with a named error, an accepted outcome:
+
+    >>> from pigfem.analytical import wall_force
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.verify import probe
+    >>> e = probe("analytical", "E = -1 Pa", lambda: wall_force(
+    ...     get_disk("bh-53"), 1.0, E=-1.0, nu=0.45, mu=0.3))
+    >>> e.outcome, e.ok
+    ('named error', True)
     """
     t0 = time.perf_counter()
     try:
@@ -307,6 +331,16 @@ class Case:
     figures : callable, optional
         ``figures(run: CaseRun, outdir: pathlib.Path) -> list of Path``; matplotlib only,
         called by the report.
+
+    Examples
+    --------
+    >>> from pigfem.verify import Case, compare
+    >>> def compute(level):
+    ...     return [compare("demo", "sum [-]", 2 + 2, 4.0, 0.0)]
+    >>> case = Case("demo", "2 + 2", "arithmetic", "Adds two numbers.", "exact", compute)
+    >>> run = case.run("quick")
+    >>> run.passed, run.results[0].verdict, run.error
+    (True, 'pass', None)
     """
 
     name: str
@@ -339,7 +373,15 @@ class Case:
 
 
 def timed(fn: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[Any, float]:
-    """Call ``fn`` and return ``(result, wall time [s])``."""
+    """Call ``fn`` and return ``(result, wall time [s])``.
+
+    Examples
+    --------
+    >>> from pigfem.verify import timed
+    >>> out, seconds = timed(sum, [1, 2, 3])
+    >>> out, seconds >= 0.0
+    (6, True)
+    """
     t0 = time.perf_counter()
     out = fn(*args, **kwargs)
     return out, _since(t0)

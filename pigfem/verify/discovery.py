@@ -24,7 +24,24 @@ CASES_PACKAGE = "pigfem_verification"
 
 
 def discover(package: str = CASES_PACKAGE) -> dict[str, Case]:
-    """Import every module of ``package`` and collect its ``CASE``, by name (sorted)."""
+    """Import every module of ``package`` and collect its ``CASE``, by name (sorted).
+
+    Parameters
+    ----------
+    package : str
+        Importable package holding one case module each (default :data:`CASES_PACKAGE`).
+
+    Returns
+    -------
+    dict of str to Case
+
+    Examples
+    --------
+    >>> from pigfem.verify import discover
+    >>> cases = discover()
+    >>> "shore_table_b1" in cases, "reynolds_slider" in cases
+    (True, True)
+    """
     pkg = importlib.import_module(package)
     cases: dict[str, Case] = {}
     for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda m: m.name):
@@ -38,7 +55,21 @@ def discover(package: str = CASES_PACKAGE) -> dict[str, Case]:
 
 
 def get_case(name: str, package: str = CASES_PACKAGE) -> Case:
-    """Import one case by module name without importing the other cases."""
+    """Import one case by module name without importing the other cases.
+
+    Parameters
+    ----------
+    name : str
+        Module name of the case in ``package``.
+    package : str
+        Importable package of the cases (default :data:`CASES_PACKAGE`).
+
+    Examples
+    --------
+    >>> from pigfem.verify import get_case
+    >>> get_case("shore_table_b1").name
+    'shore_table_b1'
+    """
     try:
         mod = importlib.import_module(f"{package}.{name}")
     except ModuleNotFoundError as exc:

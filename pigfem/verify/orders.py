@@ -34,6 +34,16 @@ def observed_order(resolution: Sequence[float], error: Sequence[float]) -> float
     Notes
     -----
     At least three rungs are required, as in scikit-fem's ``tests/test_convergence.py``.
+    With an error :math:`e \\approx C h^p` (Roache, Verification and Validation in
+    Computational Science and Engineering, 1998):
+
+    .. math:: p = \\frac{d \\log e}{d \\log h}
+
+    Examples
+    --------
+    >>> from pigfem.verify import observed_order
+    >>> round(observed_order([0.1, 0.05, 0.025], [1e-2, 2.5e-3, 6.25e-4]), 6)
+    2.0
     """
     h = np.asarray(resolution, dtype=float)
     e = np.asarray(error, dtype=float)
@@ -58,6 +68,28 @@ def order_result(
 
     Passes when the fitted order is within ``tolerance`` of ``expected`` *or above it*
     (super-convergence is not a failure).
+
+    Parameters
+    ----------
+    case, quantity : str
+        As in :class:`~pigfem.verify.case.Result`.
+    resolution, error : sequence of float
+        As in :func:`observed_order` (mesh size [m or -], error > 0).
+    expected : float
+        Expected order [-].
+    tolerance : float
+        Accepted shortfall of the order [-].
+    **extra
+        Further :class:`~pigfem.verify.case.Result` fields.
+
+    Examples
+    --------
+    A third-order ladder passes a second-order check:
+
+    >>> from pigfem.verify import order_result
+    >>> r = order_result("demo", "order [-]", [0.1, 0.05, 0.025], [1e-2, 1.3e-3, 1.6e-4], 2.0, 0.2)
+    >>> r.passed, round(r.value, 2)
+    (True, 2.98)
     """
     p = observed_order(resolution, error)
     res = compare(case, quantity, p, expected, tolerance, kind="abs", **extra)

@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pigfem.core.axisym import R
-from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.core.sealing_disk import SealingDisk
 
 __all__ = ["DiskFEM", "DiskPoint", "DiskSweep"]
 

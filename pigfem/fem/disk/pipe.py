@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import InputError
+from pigfem.core.sealing_disk import SealingDisk
 from pigfem.fem.disk.base import DiskFEM, DiskPoint, DiskSweep
 
 __all__ = ["PipeContact", "PipeContactModel"]

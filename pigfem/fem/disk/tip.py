@@ -18,8 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from pigfem.core.axisym import R, Z
-from pigfem.core.disk import SealingDisk
 from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.core.sealing_disk import SealingDisk
 from pigfem.fem.disk.base import DiskFEM, DiskSweep
 
 __all__ = ["DiskModel", "TipLoad"]

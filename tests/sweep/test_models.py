@@ -1,0 +1,42 @@
+"""The sweep models (pigfem.sweep.models): points of the FEM, EHL and pig models."""
+
+from concurrent.futures import ThreadPoolExecutor
+
+from pigfem.sweep.run import run_sweep
+from pigfem.sweep.spec import parse_spec
+
+
+def threads(n=2):
+    return ThreadPoolExecutor(max_workers=n)
+
+
+def test_fem_contact_bad_point_is_recorded(tmp_path):
+    s = parse_spec(
+        {
+            "model": "fem-contact",
+            "fixed": {"disk": "bh-53", "mu": -1.0},
+            "grid": {"oversize_pct": [1]},
+        }
+    )
+    with threads() as ex:
+        res = run_sweep(s, executor=ex, out=tmp_path / "f.csv", progress=False)
+    assert res.rows[0]["status"] == "InputError"
+    assert "mu" in res.rows[0]["error"]
+
+
+def test_ehl_and_pig_points(tmp_path):
+    s_ehl = parse_spec({"model": "ehl", "grid": {"speed": [0.1, 1.0]}})
+    s_pig = parse_spec(
+        {
+            "model": "pig",
+            "fixed": {"disk": "bh-53", "E": 12.25e6, "n_disks": 4, "mu": 0.3},
+            "grid": {"oversize_pct": [1.0, 3.0]},
+        }
+    )
+    with threads() as ex:
+        ehl = run_sweep(s_ehl, executor=ex, out=tmp_path / "e.csv", progress=False)
+        pig = run_sweep(s_pig, executor=ex, out=tmp_path / "p.csv", progress=False)
+    assert [r["status"] for r in ehl.rows] == ["ok", "ok"], ehl.rows
+    # the viscous share of the friction grows with the speed
+    assert ehl.rows[1]["friction_fluid"] > ehl.rows[0]["friction_fluid"] > 0
+    assert pig.failed == 0 and pig.rows[1]["dp_drive"] > pig.rows[0]["dp_drive"] > 0
