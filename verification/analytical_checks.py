@@ -133,7 +133,7 @@ def _moving_check(results):
             float(np.max(mu_back)),
             MU_REF,
             TOL_IDENTITY,
-            source="thesis Ch. 2.1.3 (force conversions)",
+            source="thesis Eq. 4.1-4.2 (force conversions)",
         )
     )
 

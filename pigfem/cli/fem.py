@@ -380,6 +380,7 @@ def add_hertz(sub) -> None:
     p = sub.add_parser(
         "hertz", help="Hertz cylinder by FEM: R = 2 m on a rigid flat (thesis App. D.2)"
     )
+    # Hertz's closed form is small-strain: the linear material is this check's default
     p.add_argument("--material", default="linear", choices=("linear", "svk", "mooney-rivlin"))
     p.add_argument(
         "--size", type=positive("--size"), default=0.1, help="element size off the contact [m]"

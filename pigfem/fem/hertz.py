@@ -20,12 +20,22 @@ import numpy as np
 from pigfem.core.constants import E_THESIS, NU_THESIS
 from pigfem.core.errors import InputError
 
-__all__ = ["HERTZ_E", "HERTZ_NU", "HERTZ_R", "HertzFEM", "HertzPoint", "hertz_material"]
+__all__ = [
+    "HERTZ_E",
+    "HERTZ_MATERIALS",
+    "HERTZ_NU",
+    "HERTZ_R",
+    "HertzFEM",
+    "HertzPoint",
+    "hertz_material",
+]
 
 #: the thesis's cylinder (App. D.2)
 HERTZ_R, HERTZ_E, HERTZ_NU = 2.0, E_THESIS, NU_THESIS
 #: refined contact arc beyond Johnson's half-width estimate at the largest indentation
 _WIDTH_MARGIN = 1.3
+#: the materials of the Hertz check: small strain (Hertz's own), and two large-strain laws
+HERTZ_MATERIALS = ("linear", "svk", "mooney-rivlin")
 
 
 def hertz_material(name: str = "linear", E: float = HERTZ_E, nu: float = HERTZ_NU):
@@ -47,15 +57,11 @@ def hertz_material(name: str = "linear", E: float = HERTZ_E, nu: float = HERTZ_N
     >>> type(hertz_material("svk")).__name__, hertz_material().E
     ('StVenantKirchhoff', 12250000.0)
     """
-    from pigfem.core.materials import LinearElastic, StVenantKirchhoff, default_mooney_rivlin
+    from pigfem.core.inputs import material_from
 
-    if name == "linear":
-        return LinearElastic(E, nu)
-    if name == "svk":
-        return StVenantKirchhoff(E, nu)
-    if name == "mooney-rivlin":
-        return default_mooney_rivlin(E, nu)
-    raise InputError(f"material must be linear, svk or mooney-rivlin, got {name!r}")
+    if name not in HERTZ_MATERIALS:
+        raise InputError(f"material must be one of {', '.join(HERTZ_MATERIALS)}, got {name!r}")
+    return material_from(name, E, nu)
 
 
 @dataclass(frozen=True)

@@ -61,3 +61,23 @@ def test_cli_hertz_json(capsys):
 def test_cli_hertz_bad_size(capsys):
     with pytest.raises(SystemExit):
         main(["hertz", "--size", "-1"])
+
+
+def test_cli_disk_defaults_and_the_old_material_spelling(capsys):
+    """``pigfem disk`` uses the one default material; an old spelling works with a message."""
+    argv = ["disk", "--disk", "bh-53", "--oversize", "1", "--size", "0.015", "--json"]
+    assert main(argv) == 0
+    default = json.loads(capsys.readouterr().out)
+    assert default["material"] == "hencky"
+    assert main([*argv, "--material", "stvk"]) == 0
+    out = capsys.readouterr()
+    assert out.err.strip().splitlines()[0] == (
+        "pigfem: deprecated: material 'stvk' is deprecated; use 'svk'"
+    )
+    old = json.loads(out.out)
+    assert main([*argv, "--material", "svk"]) == 0
+    new = json.loads(capsys.readouterr().out)
+    assert old["material"] == new["material"] == "svk"
+    assert old["results"][0]["fcirc"] == new["results"][0]["fcirc"]
+    # Hencky and St.Venant-Kirchhoff differ at 1 %: the default is not the old one
+    assert default["results"][0]["fcirc"] != new["results"][0]["fcirc"]
