@@ -144,26 +144,27 @@ class Model:
         """Small-strain bulk modulus [Pa] (``inf`` when incompressible)."""
         return self.bulk
 
-    def deviatoric(self, F):
-        """Deviatoric energy density [J/m^3], its stress ``dW/dF`` [Pa] and tangent [Pa]."""
+    def deviatoric(self, F, tangent: bool = True):
+        """Deviatoric energy density [J/m^3], its stress ``dW/dF`` [Pa] and tangent [Pa]
+        (``None`` with ``tangent=False``: a residual needs no tangent)."""
         raise NotImplementedError
 
-    def volumetric(self, F):
-        """Volumetric measure ``g`` [-], ``dg/dF`` and ``d2g/dF2``."""
+    def volumetric(self, F, tangent: bool = True):
+        """Volumetric measure ``g`` [-], ``dg/dF`` and ``d2g/dF2`` (``None`` without tangent)."""
         raise NotImplementedError
 
     def energy(self, F):
         """Total strain energy density [J/m^3] (displacement formulation)."""
         self._require_compressible()
-        W, _, _ = self.deviatoric(F)
-        g, _, _ = self.volumetric(F)
+        W, _, _ = self.deviatoric(F, tangent=False)
+        g, _, _ = self.volumetric(F, tangent=False)
         return W + 0.5 * self.bulk * g**2
 
     def stress(self, F):
         """First Piola-Kirchhoff stress [Pa], shape ``(3, 3, ...)``."""
         self._require_compressible()
-        _, P, _ = self.deviatoric(F)
-        g, G, _ = self.volumetric(F)
+        _, P, _ = self.deviatoric(F, tangent=False)
+        g, G, _ = self.volumetric(F, tangent=False)
         return P + self.bulk * g * G
 
     def stress_tangent(self, F):
@@ -214,21 +215,23 @@ class LinearModel(Model):
     def shear_modulus(self) -> float:
         return self.mu
 
-    def deviatoric(self, F):
+    def deviatoric(self, F, tangent: bool = True):
         tail = F.shape[2:]
         H = F - _bcast(_EYE, tail)
         eps = 0.5 * (H + np.swapaxes(H, 0, 1))
         dev = eps - np.trace(eps) / 3.0 * _bcast(_EYE, tail)
         W = self.mu * np.einsum("ij...,ij...->...", dev, dev)
         P = 2.0 * self.mu * dev
+        if not tangent:
+            return W, P, None
         A = np.broadcast_to(_bcast(2.0 * self.mu * (_ISYM - _IXI / 3.0), tail), (3,) * 4 + tail)
         return W, P, A
 
-    def volumetric(self, F):
+    def volumetric(self, F, tangent: bool = True):
         tail = F.shape[2:]
         g = np.trace(F) - 3.0
         G = np.broadcast_to(_bcast(_EYE, tail), F.shape)
-        return g, G, np.zeros((3,) * 4 + tail)
+        return g, G, np.zeros((3,) * 4 + tail) if tangent else None
 
 
 @dataclass(frozen=True)
@@ -255,29 +258,33 @@ class StVenantKirchhoffModel(Model):
     def shear_modulus(self) -> float:
         return self.mu
 
-    def deviatoric(self, F):
+    def deviatoric(self, F, tangent: bool = True):
         tail = F.shape[2:]
         E = 0.5 * (np.einsum("kI...,kJ...->IJ...", F, F) - _bcast(_EYE, tail))
         dev = E - np.trace(E) / 3.0 * _bcast(_EYE, tail)
         W = self.mu * np.einsum("ij...,ij...->...", dev, dev)
         S = 2.0 * self.mu * dev
+        P = np.einsum("iI...,IJ...->iJ...", F, S)
+        if not tangent:
+            return W, P, None
         CC = 2.0 * self.mu * (_ISYM - _IXI / 3.0)
         CC5 = CC[_ACT_I[:, None], _ACT_J[:, None], _ACT_I[None, :], _ACT_J[None, :]]
-        P = np.einsum("iI...,IJ...->iJ...", F, S)
         return W, P, _push_material_tangent(F, S, CC5)
 
-    def volumetric(self, F):
+    def volumetric(self, F, tangent: bool = True):
         tail = F.shape[2:]
         g = 0.5 * (np.einsum("ij...,ij...->...", F, F) - 3.0)
-        return g, F, np.broadcast_to(_bcast(_II, tail), (3,) * 4 + tail)
+        return g, F, np.broadcast_to(_bcast(_II, tail), (3,) * 4 + tail) if tangent else None
 
 
-def _log_volumetric(F):
+def _log_volumetric(F, tangent: bool = True):
     """``g = ln J`` with ``dg/dF = F^-T`` and ``d2g/dF2 = -F^-1_Jk F^-1_Li``."""
     Finv, J = inv3(F)
     if np.any(J <= 0.0):
         raise _inverted()
     G = np.swapaxes(Finv, 0, 1)
+    if not tangent:
+        return np.log(J), G, None
     dG = -np.einsum("Jk...,Li...->iJkL...", Finv, Finv)
     return np.log(J), G, dG
 
@@ -318,7 +325,7 @@ class HenckyModel(Model):
     def shear_modulus(self) -> float:
         return self.mu
 
-    def deviatoric(self, F):
+    def deviatoric(self, F, tangent: bool = True):
         tail = F.shape[2:]
         C = np.einsum("kI...,kJ...->IJ...", F, F)
         # the (r, z) block and the hoop/out-of-plane direction decouple in C
@@ -335,6 +342,8 @@ class HenckyModel(Model):
         W = 0.25 * np.einsum("a...,a...->...", T, T) / self.mu
         S_a = T / c
         S = np.einsum("a...,aI...,aJ...->IJ...", S_a, N, N)
+        if not tangent:
+            return W, np.einsum("iI...,IJ...->iJ...", F, S), None
         # 2 dS_a / dc_b
         D = (
             2.0 * self.mu * _bcast(_EYE - 1.0 / 3.0, tail) / (c[:, None] * c[None, :])
@@ -357,8 +366,8 @@ class HenckyModel(Model):
         P = np.einsum("iI...,IJ...->iJ...", F, S)
         return W, P, _push_material_tangent(F, S, CC5)
 
-    def volumetric(self, F):
-        return _log_volumetric(F)
+    def volumetric(self, F, tangent: bool = True):
+        return _log_volumetric(F, tangent)
 
 
 @dataclass(frozen=True)
@@ -393,7 +402,7 @@ class MooneyRivlinModel(Model):
     def shear_modulus(self) -> float:
         return 2.0 * (self.C10 + self.C01)
 
-    def deviatoric(self, F):
+    def deviatoric(self, F, tangent: bool = True):
         tail = F.shape[2:]
         a, b = self.C10, self.C01
         C = np.einsum("kI...,kJ...->IJ...", F, F)
@@ -415,6 +424,8 @@ class MooneyRivlinModel(Model):
         d2 = 2.0 * (I1 * F - FC)
         dJ = J * np.swapaxes(Finv, 0, 1)
         P = W1 * d1 + W2 * d2 + WJ * dJ
+        if not tangent:
+            return W, P, None
         # the tangent on the active (in-plane + hoop) components only: 25 of 81 entries
         i, j = _ACT_I, _ACT_J
         ci, cj = i[:, None], j[:, None]  # row index a = (i, J)
@@ -444,9 +455,11 @@ class MooneyRivlinModel(Model):
         A[ci, cj, ri, rj] = A5
         return W, P, A
 
-    def volumetric(self, F):
+    def volumetric(self, F, tangent: bool = True):
         Finv, J = inv3(F)
         G = J * np.swapaxes(Finv, 0, 1)
+        if not tangent:
+            return J - 1.0, G, None
         # d2J/dF2 on the active components only (25 of 81 entries, as the deviatoric tangent):
         # J (F^-1_Ji F^-1_Lk - F^-1_Jk F^-1_Li) with a = (i, J), b = (k, L)
         i, j = _ACT_I, _ACT_J

@@ -21,8 +21,8 @@ def cauchy_stress(problem, x) -> np.ndarray:
     F = problem.forms.deformation_gradient(x)
     model = problem.model
     if problem.forms.mixed:
-        _, P, _ = model.deviatoric(F)
-        _, G, _ = model.volumetric(F)
+        _, P, _ = model.deviatoric(F, tangent=False)
+        _, G, _ = model.volumetric(F, tangent=False)
         P = P + problem.forms.pressure_qp(x) * G
     else:
         P = model.stress(F)

@@ -19,6 +19,7 @@ from pigfem.core.errors import ConvergenceError, InputError
 __all__ = [
     "ACTIVE",
     "KINEMATICS",
+    "CsrPattern",
     "FacetForms",
     "SolidForms",
     "deformation_gradient",
@@ -73,6 +74,46 @@ def scatter_matrix(rows, cols, values, shape):
     I = np.broadcast_to(rows[:, None, :], (na, nb, ne)).ravel()
     J = np.broadcast_to(cols[None, :, :], (na, nb, ne)).ravel()
     return sparse.coo_matrix((values.ravel(), (I, J)), shape=shape).tocsr()
+
+
+class CsrPattern:
+    """The CSR structure of summed element matrices, computed once per mesh and reused.
+
+    Parameters
+    ----------
+    blocks : sequence of (rows, cols)
+        Global row indices ``(na, ne)`` and column indices ``(nb, ne)`` of each block of
+        element matrices, in the order their values will be given.
+    shape : tuple of int
+        Shape of the global matrix.
+
+    Notes
+    -----
+    Assembly is then one ``bincount`` of the element values into the nonzeros: no
+    coordinate-to-CSR conversion or index sort per assembly. Duplicates are summed in the
+    order the element values come, as the COO conversion does.
+    """
+
+    def __init__(self, blocks, shape):
+        I, J = [], []
+        for rows, cols in blocks:
+            na, ne = rows.shape
+            nb = cols.shape[0]
+            I.append(np.broadcast_to(rows[:, None, :], (na, nb, ne)).ravel())
+            J.append(np.broadcast_to(cols[None, :, :], (na, nb, ne)).ravel())
+        lin = np.concatenate(I).astype(np.int64) * shape[1] + np.concatenate(J)
+        nonzeros, self._slot = np.unique(lin, return_inverse=True)
+        self.shape = tuple(shape)
+        self.nnz = int(nonzeros.size)
+        self._indices = (nonzeros % shape[1]).astype(np.int32)
+        counts = np.bincount(nonzeros // shape[1], minlength=shape[0])
+        self._indptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int32)
+
+    def matrix(self, values) -> sparse.csr_matrix:
+        """The summed matrix of element values ``[v_0 (na, nb, ne), v_1, ...]`` (block order)."""
+        w = np.concatenate([np.asarray(v).ravel() for v in values])
+        data = np.bincount(self._slot, weights=w, minlength=self.nnz)
+        return sparse.csr_matrix((data, self._indices, self._indptr), shape=self.shape)
 
 
 def l2_error(mesh, element, u, exact, kinematics: str, intorder: int = 8):
@@ -177,6 +218,7 @@ class SolidForms:
         else:
             self.Np, self.pdofs, self.np = None, None, 0
         self.ndofs = self.nu + self.np
+        self._patterns: dict[int, CsrPattern] = {}
 
     @property
     def mixed(self) -> bool:
@@ -248,17 +290,22 @@ class SolidForms:
         ne, nq, nb, _ = BA.shape
         BAflat = BA.transpose(0, 2, 1, 3).reshape(ne, nb, nq * 5)
         kuu = np.matmul(BAflat, self._Bflat.transpose(0, 2, 1)).transpose(1, 2, 0)
-        shape = (self.ndofs, self.ndofs)
-        Kmat = scatter_matrix(self.udofs, self.udofs, kuu, shape)
+        values = [kuu]
         if self.mixed:
             kup = np.einsum("acEq,cEq,bEq,Eq->abE", self.B, G5, self.Np, w)
-            Kmat = Kmat + scatter_matrix(self.udofs, self.pdofs, kup, shape)
-            Kmat = Kmat + scatter_matrix(self.pdofs, self.udofs, kup.transpose(1, 0, 2), shape)
+            values += [kup, kup.transpose(1, 0, 2)]
             Kb = self.model_bulk(model)
             if np.isfinite(Kb):
-                kpp = -np.einsum("aEq,bEq,Eq->abE", self.Np, self.Np, w) / Kb
-                Kmat = Kmat + scatter_matrix(self.pdofs, self.pdofs, kpp, shape)
-        return f, Kmat.tocsr(), energy
+                values.append(-np.einsum("aEq,bEq,Eq->abE", self.Np, self.Np, w) / Kb)
+        return f, self._pattern(len(values)).matrix(values), energy
+
+    def _pattern(self, nblocks: int) -> CsrPattern:
+        """The tangent's sparsity pattern (with or without the pressure-pressure block)."""
+        if nblocks not in self._patterns:
+            u, p = self.udofs, self.pdofs
+            blocks = [(u, u), (u, p), (p, u), (p, p)][:nblocks]
+            self._patterns[nblocks] = CsrPattern(blocks, (self.ndofs, self.ndofs))
+        return self._patterns[nblocks]
 
     @staticmethod
     def model_bulk(model):
@@ -267,8 +314,8 @@ class SolidForms:
     def _material(self, model, F, x, tangent):
         # restrict to the active components before summing: the tangent sums then touch
         # 25 instead of 81 entries per quadrature point
-        W, Pd, Ad = model.deviatoric(F)
-        g, G, dG = model.volumetric(F)
+        W, Pd, Ad = model.deviatoric(F, tangent)
+        g, G, dG = model.volumetric(F, tangent)
         G5 = _restrict(G)
         if not self.mixed:
             model._require_compressible()

@@ -23,6 +23,7 @@ from pigfem.core.errors import ConvergenceError, InputError
 __all__ = [
     "DEFAULT_OPTIONS",
     "DEFAULT_STEPS",
+    "BorderedMatrix",
     "NewtonOptions",
     "NewtonResult",
     "PathResult",
@@ -150,13 +151,73 @@ DEFAULT_OPTIONS = NewtonOptions()
 DEFAULT_STEPS = StepOptions()
 
 
+class BorderedMatrix:
+    """The bordered Jacobian ``[[K, b], [e_k^T, 0]]`` of displacement control, kept in blocks.
+
+    Parameters
+    ----------
+    K : scipy.sparse matrix
+        Tangent stiffness on the reduced unknowns.
+    b : numpy.ndarray
+        ``dr/dlambda``, the load pattern's column.
+    k : int
+        Index of the controlled unknown.
+
+    Notes
+    -----
+    :meth:`solve` eliminates the border with one LU factorization of ``K`` and two
+    back-substitutions, ``K a = r``, ``K v = b``:
+
+    .. math:: \\Delta\\lambda = \frac{a_k - c}{v_k}, \\qquad \\Delta q = a - v \\Delta\\lambda
+
+    for the right-hand side ``(r, c)``. Where ``K`` is singular or ``v_k`` vanishes (at a
+    limit point of the controlled displacement itself) it solves the assembled bordered
+    matrix instead, which stays regular at load limit points.
+    """
+
+    def __init__(self, K, b, k: int):
+        self.K, self.b, self.k = K, np.asarray(b, dtype=float), int(k)
+        self.shape = (K.shape[0] + 1, K.shape[1] + 1)
+
+    def tocsc(self):
+        """The assembled bordered matrix (CSC)."""
+        n = self.K.shape[0]
+        ek = sparse.csr_matrix(([1.0], ([0], [self.k])), shape=(1, n))
+        return sparse.bmat([[self.K, self.b[:, None]], [ek, None]], format="csc")
+
+    def solve(self, rhs):
+        """``x`` of ``J x = rhs`` (see the class notes)."""
+        r, c = rhs[:-1], float(rhs[-1])
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", spla.MatrixRankWarning)
+            try:
+                lu = spla.splu(self.K.tocsc())
+                a = lu.solve(r)
+                v = lu.solve(self.b)
+            except (RuntimeError, spla.MatrixRankWarning):
+                return None
+        vk = v[self.k]
+        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(v))):
+            return None
+        if abs(vk) <= _BORDER_PIVOT * np.max(np.abs(v)):
+            return None
+        dlam = (a[self.k] - c) / vk
+        return np.append(a - v * dlam, dlam)
+
+
+#: a border pivot ``v_k`` below this fraction of ``max |v|``: the controlled displacement does
+#: not respond to the load, so the block elimination would divide by round-off
+_BORDER_PIVOT = 1e-12
+
+
 def sparse_solve(J, r):
     """Solve ``J x = r`` with a sparse LU; a singular matrix raises ``ConvergenceError``.
 
     Parameters
     ----------
-    J : scipy.sparse matrix
-        Square system matrix (any unit).
+    J : scipy.sparse matrix or BorderedMatrix
+        Square system matrix (any unit); a :class:`BorderedMatrix` is solved by block
+        elimination where that is well posed.
     r : numpy.ndarray
         Right-hand side (units of ``J x``).
 
@@ -168,6 +229,10 @@ def sparse_solve(J, r):
     >>> sparse_solve(sparse.diags([2.0, 4.0]), np.array([2.0, 2.0])).tolist()
     [1.0, 0.5]
     """
+    if isinstance(J, BorderedMatrix):
+        x = J.solve(r)
+        if x is not None:
+            return x
     with warnings.catch_warnings():
         warnings.simplefilter("error", spla.MatrixRankWarning)
         try:
@@ -228,7 +293,9 @@ def bordered(system, k: int, length: float):
     Parameters
     ----------
     system : callable
-        ``system(q, lam) -> (r, K, dr/dlam, rnorm)`` at unknowns ``q`` and load factor.
+        ``system(q, lam) -> (r, K, dr/dlam, rnorm)`` at unknowns ``q`` and load factor; if it
+        takes a third argument ``tangent`` it may return ``None`` for ``K`` and ``dr/dlam``
+        when that is False (a residual-only evaluation).
     k : int
         Index of the controlled unknown in ``q``.
     length : float
@@ -249,13 +316,14 @@ def bordered(system, k: int, length: float):
               = -\\begin{bmatrix} r \\\\ q_k - \\bar u \\end{bmatrix}
     """
 
+    lazy = _takes_tangent(system)
+
     def make(target):
-        def fun(z):
+        def fun(z, tangent=True):
             q, lam = z[:-1], z[-1]
-            r, K, dr, rn = system(q, lam)
-            ek = sparse.csr_matrix(([1.0], ([0], [k])), shape=(1, q.size))
-            J = sparse.bmat([[K, dr[:, None]], [ek, None]], format="csr")
+            r, K, dr, rn = system(q, lam, tangent) if lazy else system(q, lam)
             c = q[k] - target
+            J = BorderedMatrix(K, dr, k) if tangent else None
             return np.append(r, c), J, max(rn, abs(c) / length)
 
         return fun
@@ -264,17 +332,37 @@ def bordered(system, k: int, length: float):
 
 
 def secant_predictor(k: int):
-    """Predictor along the secant of the last two converged states (first step: set q_k)."""
+    """Predictor along the secant of the last two converged states of the control ``q_k``.
+
+    Without two distinct states it returns the last state unchanged: the first bordered
+    Newton iteration from there is the tangent predictor (the constraint ``q_k = target``
+    is met by a linearized step of the whole body, not by moving one unknown alone, which
+    would kink the mesh around it).
+    """
 
     def predict(z, t_old, t_new, history):
-        if len(history) < 2:
-            zp = z.copy()
-            zp[k] = t_new
-            return zp
+        if len(history) < 2 or history[-1][0] == history[-2][0]:
+            return z
         (ta, za), (tb, zb) = history[-2], history[-1]
         return zb + (zb - za) * (t_new - tb) / (tb - ta)
 
     return predict
+
+
+def _takes_tangent(fun) -> bool:
+    """Whether ``fun`` has a ``tangent`` parameter (then it can skip the Jacobian)."""
+    import inspect
+
+    try:
+        return "tangent" in inspect.signature(fun).parameters
+    except (TypeError, ValueError):
+        return False
+
+
+#: an iterate whose predecessor's residual norm was below ``rtol`` to this power is probably
+#: converged (Newton's quadratic rate squares the norm): it is evaluated without the
+#: Jacobian first, and only if it is not converged is the Jacobian computed
+_EXPECT_CONVERGED_POWER = 0.5
 
 
 def _report(options, info):
@@ -295,7 +383,10 @@ def newton(fun, z0, options: NewtonOptions = DEFAULT_OPTIONS, label: str = "") -
     fun : callable
         ``fun(z) -> (r, J, rnorm)``: residual, sparse Jacobian ``dr/dz``, scaled norm [-].
         It may raise :class:`ConvergenceError` for an inadmissible iterate (an inverted
-        element), which the line search treats as a rejected step.
+        element), which the line search treats as a rejected step. If it takes a keyword
+        ``tangent``, an iterate that is probably converged is first evaluated with
+        ``tangent=False`` (``J`` may then be ``None``), and the Jacobian is assembled only if
+        the iteration goes on: the same iterates, one tangent fewer per solve.
     z0 : numpy.ndarray
         Initial iterate.
     options : NewtonOptions
@@ -334,6 +425,7 @@ def newton(fun, z0, options: NewtonOptions = DEFAULT_OPTIONS, label: str = "") -
     """
     z = np.array(z0, dtype=float)
     res, ens = [], []
+    lazy = _takes_tangent(fun)
     try:
         r, J, rn = fun(z)
     except ConvergenceError as exc:
@@ -356,13 +448,16 @@ def newton(fun, z0, options: NewtonOptions = DEFAULT_OPTIONS, label: str = "") -
         if k == options.max_iter:
             break
         try:
+            if J is None:  # the residual-only guess of convergence was wrong
+                r, J, rn = fun(z)
             dz = -sparse_solve(J, r)
         except ConvergenceError as exc:
             return NewtonResult(z, False, k, tuple(res), tuple(ens), str(exc))
         s0 = float(dz @ r)
         if e0 is None:
             e0 = max(abs(s0), np.finfo(float).tiny)
-        step = _line_search(fun, z, dz, s0, rn, options)
+        expect = lazy and rn <= options.rtol**_EXPECT_CONVERGED_POWER
+        step = _line_search(fun, z, dz, s0, rn, options, expect)
         if step is None:
             return NewtonResult(z, False, k, tuple(res), tuple(ens), "line search failed")
         eta, z, r, J, rn = step
@@ -370,13 +465,13 @@ def newton(fun, z0, options: NewtonOptions = DEFAULT_OPTIONS, label: str = "") -
     return NewtonResult(z, False, options.max_iter, tuple(res), tuple(ens), "max iterations")
 
 
-def _line_search(fun, z, dz, s0, rn0, options):
+def _line_search(fun, z, dz, s0, rn0, options, residual_only=False):
     eta = 1.0
     best = None
     for _ in range(options.max_backtracks + 1):
         zt = z + eta * dz
         try:
-            r, J, rn = fun(zt)
+            r, J, rn = fun(zt, tangent=False) if residual_only else fun(zt)
         except ConvergenceError:
             eta *= 0.5
             continue
@@ -403,6 +498,7 @@ def continuation(
     steps: StepOptions = DEFAULT_STEPS,
     name: str = "load factor",
     keep_states: bool = False,
+    history=(),
 ) -> PathResult:
     """Follow the solution of ``r(z; t) = 0`` from ``t = start`` to ``t = end``.
 
@@ -423,6 +519,9 @@ def continuation(
         Name of the parameter in messages (``ConvergenceError`` names its last value).
     keep_states : bool
         Keep every converged state in the result.
+    history : sequence of (float, numpy.ndarray), optional
+        Converged ``(t, z)`` states before ``start`` (oldest first), so that a predictor
+        can extrapolate across consecutive paths (the targets of a sweep).
 
     Returns
     -------
@@ -459,7 +558,9 @@ def continuation(
         return PathResult(np.asarray(z0, dtype=float), start, ())
     t, z = start, np.asarray(z0, dtype=float)
     h = steps.initial
-    records, history = [], [(t, z)]
+    records = []
+    history = [*[(float(s), np.asarray(y, dtype=float)) for s, y in history][-2:], (t, z)]
+    n_given = len(history) - 1
     while (end - t) * np.sign(span) > 1e-12 * abs(span):
         t_new = t + h * span
         if (t_new - end) * np.sign(span) > 0:
@@ -475,7 +576,8 @@ def continuation(
             t, z = t_new, out.z
             history.append((t, z))
             if len(history) > 3 and not keep_states:
-                history.pop(1)
+                history.pop(0 if n_given else 1)
+                n_given = max(n_given - 1, 0)
             if out.iterations <= steps.easy_iterations:
                 h = min(h * steps.grow, steps.maximum)
             continue
@@ -489,5 +591,5 @@ def continuation(
                 last_converged=float(t),
                 history=out.residuals,
             )
-    states = tuple(s for _, s in history) if keep_states else ()
+    states = tuple(s for _, s in history[n_given:]) if keep_states else ()
     return PathResult(z, float(t), tuple(records), states)

@@ -240,6 +240,8 @@ class SolidProblem:
         rows = np.flatnonzero(~fixed)
         cols = red_index[master[rows]]
         self.T = sparse.csr_matrix((np.ones(rows.size), (rows, cols)), shape=(n, reduced.size))
+        # without couplings T only selects the free DOFs: T^T K T is then a submatrix
+        self._selection = reduced if np.array_equal(rows, reduced) else None
         self._red_index = red_index
         self._fixed, self._fixed_value, self._fixed_ramp = fixed, fixed_value, fixed_ramp
         self._is_p = reduced >= self.forms.nu
@@ -249,6 +251,13 @@ class SolidProblem:
         if self.forms.mixed:
             q = np.einsum("aEq,Eq->aE", self.forms.Np, self.forms.wdx)
             self._p_scale = float(np.linalg.norm(scatter_vector(self.forms.pdofs, q, n)))
+
+    def reduce_matrix(self, K) -> sparse.csr_matrix:
+        """``T^T K T``: the matrix on the reduced unknowns (a submatrix without couplings)."""
+        if self._selection is not None:
+            s = self._selection
+            return K[s][:, s].tocsr()
+        return (self.T.T @ K @ self.T).tocsr()
 
     def _values(self):
         return np.stack([np.asarray(self.ubasis.basis[a][0]) for a in range(self.ubasis.Nbfun)])
@@ -322,10 +331,10 @@ class SolidProblem:
         """``fun(q) -> (r, J, rnorm)`` of the reduced equilibrium at a load factor."""
         T = self.T
 
-        def fun(q):
-            R, K, scale = self.full_residual(self.expand(q, load_factor), load_factor)
+        def fun(q, tangent=True):
+            R, K, scale = self.full_residual(self.expand(q, load_factor), load_factor, tangent)
             r = T.T @ R
-            return r, (T.T @ K @ T).tocsr(), self._norm(r, scale)
+            return r, self.reduce_matrix(K) if tangent else None, self._norm(r, scale)
 
         return fun
 
@@ -336,7 +345,7 @@ class SolidProblem:
             return q
         R, K, _ = self.full_residual(self.expand(q, t_old), t_new)
         T = self.T
-        return q - sparse_solve((T.T @ K @ T).tocsr(), T.T @ (R + K @ dd))
+        return q - sparse_solve(self.reduce_matrix(K), T.T @ (R + K @ dd))
 
     # ------------------------------------------------------------------ solves
     def solve(
@@ -376,6 +385,7 @@ class SolidProblem:
         options: NewtonOptions = DEFAULT_OPTIONS,
         steps: StepOptions = CONTROL_STEPS,
         keep_states: bool = False,
+        history: Sequence[SolidSolution] = (),
     ) -> SolidSolution:
         """Displacement control: drive DOF ``dof`` to ``target`` [m], the load factor free.
 
@@ -386,6 +396,16 @@ class SolidProblem:
             :meth:`coupling_dofs`).
         target : float
             Final value of that displacement [m].
+        start : SolidSolution, optional
+            Converged state to start from (default: unloaded).
+        options, steps : NewtonOptions, StepOptions
+            Newton and step settings.
+        keep_states : bool
+            Keep the converged states of the path.
+        history : sequence of SolidSolution
+            Converged states before ``start`` (oldest first): the first step's predictor
+            extrapolates along their secant (in the value of ``dof``) instead of starting
+            from ``start`` with only ``dof`` moved.
 
         Notes
         -----
@@ -398,16 +418,19 @@ class SolidProblem:
         lam0 = start.load_factor if start is not None else 0.0
         q0 = self.reduce(start.x) if start is not None else np.zeros(self.T.shape[1])
         z0 = np.append(q0, lam0)
+        past = [np.append(self.reduce(s.x), s.load_factor) for s in history]
         T = self.T
         ramp = np.where(self._fixed_ramp, self._fixed_value, 0.0)
 
-        def augmented(q, lam):
+        def augmented(q, lam, tangent=True):
             x = self.expand(q, lam)
-            R, K, scale = self.full_residual(x, lam)
+            R, K, scale = self.full_residual(x, lam, tangent)
+            r = T.T @ R
+            if not tangent:
+                return r, None, None, self._norm(r, scale)
             # the state forces do not scale with the load factor
             dR = -self._proportional(x, 1.0, tangent=False)[0] + K @ ramp
-            r = T.T @ R
-            return r, (T.T @ K @ T).tocsr(), T.T @ dR, self._norm(r, scale)
+            return r, self.reduce_matrix(K), T.T @ dR, self._norm(r, scale)
 
         path = continuation(
             bordered(augmented, k, self._length),
@@ -419,6 +442,7 @@ class SolidProblem:
             steps=steps,
             name=f"u[{dof}]",
             keep_states=keep_states,
+            history=[(float(z[k]), z) for z in past],
         )
         lam = float(path.z[-1])
         return SolidSolution(self.expand(path.z[:-1], lam), lam, path)

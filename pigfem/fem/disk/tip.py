@@ -28,6 +28,13 @@ __all__ = ["DiskModel", "TipLoad"]
 #: the thesis's oversize resolution (0.1 %) and far above round-off
 _OUTERMOST_RTOL = 1e-7
 _MAX_OVERSIZE_CORRECTIONS = 12
+#: first step of a drive, as a fraction of the move: the whole move once a secant through
+#: two converged targets predicts the state, quarters from a single state
+_ONE_STEP, _FIRST_STEP = 1.0, 0.25
+#: the outermost point is driven directly once it moves inward at least this fast with the
+#: rim centre (d r_max / d u_centre); below, it is near the turn from its first outward
+#: motion, where its displacement is a poor control parameter
+_HANDOVER_SLOPE = 0.1
 
 
 @dataclass(frozen=True)
@@ -210,18 +217,19 @@ class DiskModel(DiskFEM):
         targets, r_pipes = self._targets(oversizes_pct)
         opts = options or NewtonOptions()
         d = self.disk
-        state = {"sol": None}
-        self._slope = 0.5  # d r_max / d u_centre, updated by secant steps
+        converged = []  # the last two converged targets: the predictor's secant
+        self._slope = 0.5  # d r_max / d u_centre of the secant fallback
 
         def advance(i, target, done):
             r_pipe = float(r_pipes[i])
             if measure == "load_point":
-                sol, n_steps, n_iter = self._drive(state["sol"], -(d.rs - r_pipe), opts)
-            else:
-                sol, n_steps, n_iter = self._drive_outermost(
-                    state["sol"], r_pipe, target, done, opts
+                sol, n_steps, n_iter = self._drive(
+                    self.control_dof, -(d.rs - r_pipe), converged, opts
                 )
-            state["sol"] = sol
+            else:
+                sol, n_steps, n_iter = self._drive_outermost(converged, r_pipe, target, done, opts)
+            converged.append(sol)
+            del converged[:-2]
             return sol.x, self._point(sol, n_steps, n_iter, measure)
 
         return self._sweep_loop(
@@ -233,29 +241,87 @@ class DiskModel(DiskFEM):
             progress=progress,
         )
 
-    def _drive(self, start, goal, opts, initial: float = 0.25):
+    def _drive(self, dof, goal, converged, opts, initial=None):
+        """Drive ``dof`` to ``goal`` [m] from the last converged state (unloaded if none).
+
+        With two converged states the first step is predicted along their secant and the
+        whole move is tried in one step (halved on failure); from fewer, in quarters.
+        """
         from pigfem.fem.newton import StepOptions
 
+        start = converged[-1] if converged else None
+        if initial is None:
+            initial = _ONE_STEP if len(converged) >= 2 else _FIRST_STEP
         sol = self.problem.solve_controlled(
-            self.control_dof,
+            dof,
             goal,
             start=start,
+            history=converged[:-1],
             options=opts,
             steps=StepOptions(initial=initial, maximum=max(0.5, initial), minimum=1.0 / 512.0),
         )
         return sol, len(sol.path.steps), sol.iterations
 
-    def _drive_outermost(self, sol, r_pipe, target, done, opts):
+    def _handover_slope(self, converged) -> float:
+        """``d r_max / d u_centre`` [-] between the last two converged states."""
+        a, b = converged[-2].x, converged[-1].x
+        du = float(b[self.control_dof] - a[self.control_dof])
+        if du == 0.0:
+            return 0.0
+        return (self.outermost_radius(b) - self.outermost_radius(a)) / du
+
+    def _outermost_dof(self, x) -> tuple[int, float]:
+        """Full DOF index of the radial displacement of the outermost point and its
+        reference radius [m]."""
+        ur, _ = self.components(x)
+        j = int(np.argmax(self._doflocs_r + ur))
+        return int(self._split[0][j]), float(self._doflocs_r[j])
+
+    def _drive_outermost(self, converged, r_pipe, target, done, opts):
+        """Bring the outermost point of the rim onto the pipe radius ``r_pipe`` [m].
+
+        The point that touches the pipe is driven directly (its radial displacement is the
+        controlled unknown, the load factor free), from the last converged target along the
+        secant of the last two. From the unloaded disk the front corner first moves outward
+        as the rim rotates, so the first target is approached with the rim centre and then
+        handed over. Where the outermost point moves to another node, or the driven point
+        would move against the rim, the secant correction on the rim centre takes over.
+        """
+        d = self.disk
+        if not converged:
+            sol, steps, its = self._drive(self.control_dof, -(d.rs - r_pipe), (), opts)
+            sol, k, it = self._drive_outermost_secant(sol, r_pipe, target, done, opts)
+            return sol, steps + k, its + it
+        sol, base = converged[-1], converged
+        if len(converged) < 2 or self._handover_slope(converged) < _HANDOVER_SLOPE:
+            # near the start the driven corner turns from outward to inward: a poor control
+            return self._drive_outermost_secant(sol, r_pipe, target, done, opts)
+        steps = its = 0
+        u_c0 = float(sol.x[self.control_dof])
+        dof, r_ref = self._outermost_dof(sol.x)
+        if abs(self.outermost_radius(sol.x) - r_pipe) <= _OUTERMOST_RTOL * d.rs:
+            return sol, steps, its
+        try:
+            new, k, it = self._drive(dof, r_pipe - r_ref, base, opts)
+        except ConvergenceError:
+            new = None
+        if new is not None:
+            steps, its = steps + k, its + it
+            inward = float(new.x[self.control_dof]) <= u_c0
+            if inward and self._outermost_dof(new.x)[0] == dof:
+                return new, steps, its
+            if inward:  # another node is outermost now: correct from this nearby state
+                sol = new
+        sol, k, it = self._drive_outermost_secant(sol, r_pipe, target, done, opts)
+        return sol, steps + k, its + it
+
+    def _drive_outermost_secant(self, sol, r_pipe, target, done, opts):
         """Drive the rim centre until the outermost point sits on the pipe (secant)."""
         d = self.disk
-        if sol is None:
-            goal = -(d.rs - r_pipe)
-        else:
-            goal = (
-                float(sol.x[self.control_dof])
-                - (self.outermost_radius(sol.x) - r_pipe) / self._slope
-            )
-        sol, n_steps, n_iter = self._drive(sol, goal, opts)
+        goal = (
+            float(sol.x[self.control_dof]) - (self.outermost_radius(sol.x) - r_pipe) / self._slope
+        )
+        sol, n_steps, n_iter = self._drive(self.control_dof, goal, [sol], opts)
         prev, wrong_way = None, 0
         for _ in range(_MAX_OVERSIZE_CORRECTIONS):
             u_c = float(sol.x[self.control_dof])
@@ -277,7 +343,9 @@ class DiskModel(DiskFEM):
                         )
             prev = (u_c, miss)
             # a correction is a short move from a converged state: one step usually does
-            sol, k, it = self._drive(sol, u_c - miss / self._slope, opts, initial=1.0)
+            sol, k, it = self._drive(
+                self.control_dof, u_c - miss / self._slope, [sol], opts, initial=1.0
+            )
             n_steps, n_iter = n_steps + k, n_iter + it
         raise ConvergenceError(
             f"outermost rim point did not settle on the pipe radius at {target:g} % oversize",
