@@ -127,14 +127,29 @@ def _sweep():
     return bench_sweep()
 
 
+def _bem_dense():
+    from pigfem.bench.bem_dense import bench
+
+    return bench()
+
+
+def _fem_peer():
+    # FElupe is optional: without it the bench returns {"skipped": ...}
+    from pigfem.bench.peer import bench
+
+    return bench()
+
+
 BENCHES: dict[str, Callable[[], dict]] = {
     "analytical": bench_analytical,
     "disk": bench_disk,
     "fem": _fem,
     "ehl": _ehl,
     "bem": _bem,
+    "bem-dense": _bem_dense,
     "bem-vs-fem": bench_bem_vs_fem,
     "sweep": _sweep,
+    "fem-peer": _fem_peer,
 }
 
 
