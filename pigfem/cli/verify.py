@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import sys
 
 from pigfem.cli.common import emit, format_table
@@ -23,19 +24,55 @@ def add_verify(sub) -> None:
     p = sub.add_parser("verify", help="run verification cases and print their results")
     p.add_argument("cases", nargs="*", help="case names (default: all in verification/)")
     p.add_argument("--level", choices=("quick", "full"), default="quick")
+    _add_workers(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_verify)
 
 
-def run_verify(args) -> int:
-    from pigfem.verify.discovery import discover, get_case
+def _add_workers(p) -> None:
+    p.add_argument(
+        "--workers",
+        type=_worker_count,
+        default=None,
+        metavar="N",
+        help="cases run side by side in N processes (default: all cores; 1: one by one here)",
+    )
 
-    cases = [get_case(n) for n in args.cases] if args.cases else list(discover().values())
-    runs = []
-    for case in cases:
-        if not args.json:
-            print(f"running {case.name} ({args.level}) ...", file=sys.stderr, flush=True)
-        runs.append(case.run(args.level))
+
+def _worker_count(text: str) -> int:
+    """argparse type: a whole number >= 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        msg = f"must be a whole number, got {text!r}"
+        raise argparse.ArgumentTypeError(msg) from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {n}")
+    return n
+
+
+def run_verify(args) -> int:
+    from collections import Counter
+
+    from pigfem.verify.discovery import discover
+    from pigfem.verify.parallel import run_parallel
+
+    names = list(args.cases) if args.cases else list(discover())
+    started: Counter[str] = Counter()
+    finished: Counter[str] = Counter()
+
+    def announce(run, running: list[str]) -> None:
+        # one line per case as it starts, as a serial run prints them; a case named twice
+        # is announced twice
+        if run is not None:
+            finished[run.case] += 1
+        now = Counter(running)
+        for name in running:
+            if started[name] < finished[name] + now[name]:
+                started[name] += 1
+                print(f"running {name} ({args.level}) ...", file=sys.stderr, flush=True)
+
+    runs = run_parallel(names, args.level, args.workers, progress=None if args.json else announce)
     passed = all(r.passed for r in runs)
     payload = {
         "level": args.level,
@@ -118,6 +155,7 @@ def add_report(sub) -> None:
         action="store_true",
         help="run pigfem bench into the report (default with --level full)",
     )
+    _add_workers(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_report)
 
@@ -129,7 +167,9 @@ def run_report(args) -> int:
 
     out = Path(args.out) if args.out else Path("reports") / args.level
     cache = None if args.no_cache else Path("reports") / ".cache"
-    runs = run_cases(args.cases, args.level, cache_dir=cache, progress=not args.json)
+    runs = run_cases(
+        args.cases, args.level, cache_dir=cache, progress=not args.json, workers=args.workers
+    )
     renders, note = (
         ([], "left out (--no-render)")
         if args.no_render

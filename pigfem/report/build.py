@@ -20,6 +20,7 @@ from pathlib import Path
 from pigfem.report.pages import html_page, markdown_page
 from pigfem.verify.case import Case, CaseRun, Result
 from pigfem.verify.discovery import discover, get_case, source_digest
+from pigfem.verify.parallel import run_parallel
 
 __all__ = ["case_cache_key", "environment", "run_cases", "write_report"]
 
@@ -55,8 +56,17 @@ def run_cases(
     level: str = "quick",
     cache_dir: Path | None = None,
     progress: bool = True,
+    workers: int | None = None,
 ) -> list[CaseRun]:
     """Run verification cases, reusing cached runs of unchanged cases.
+
+    The cached runs are read first; the other cases run side by side in worker processes
+    (:func:`pigfem.verify.parallel.run_parallel`), and each run is written to the cache as
+    it arrives, so an interrupted report keeps what finished. The runs come back in the
+    order of ``names`` with the same checks, verdicts and values as a serial run, except
+    for run times and for round-off in the dense solves of the BEM cases (a worker runs one
+    BLAS thread, and a threaded BLAS sums in another order; see
+    :mod:`pigfem.verify.parallel`).
 
     Parameters
     ----------
@@ -67,36 +77,84 @@ def run_cases(
     cache_dir : pathlib.Path, optional
         Where cached runs live (``None`` disables the cache).
     progress : bool
-        Show a progress bar on stderr.
+        Show a progress bar on stderr (one step per finished case, the running cases
+        beside it).
+    workers : int, optional
+        Worker processes (default ``os.cpu_count()``); 1 runs the cases in this process,
+        one after the other.
+
+    Returns
+    -------
+    list of CaseRun
+        One run per name, in the order of ``names``.
     """
     cases = [get_case(n) for n in names] if names else list(discover().values())
-    runs = []
+    paths: dict[str, Path] = {}
+    runs: dict[str, CaseRun] = {}
+    if cache_dir is not None:
+        for case in cases:
+            key = case_cache_key(case, level)
+            paths[case.name] = Path(cache_dir) / f"{case.name}-{level}-{key}.json"
+            if case.name not in runs and paths[case.name].exists():
+                runs[case.name] = CaseRun.from_dict(json.loads(paths[case.name].read_text()))
+    # a case named twice runs once: its runs would differ in run times only
+    todo = list(dict.fromkeys(c.name for c in cases if c.name not in runs))
     bar = None
     if progress:
         from tqdm import tqdm
 
         bar = tqdm(total=len(cases), desc=f"verify ({level})", unit="case", file=sys.stderr)
-    for case in cases:
-        if bar is not None:
-            bar.set_postfix_str(case.name)
-        cached = None
-        if cache_dir is not None:
-            path = Path(cache_dir) / f"{case.name}-{level}-{case_cache_key(case, level)}.json"
-            if path.exists():
-                cached = CaseRun.from_dict(json.loads(path.read_text()))
-        if cached is None:
-            run = case.run(level)
+        bar.update(len(cases) - sum(1 for c in cases if c.name in todo))
+
+    def arrived(run: CaseRun | None, running: list[str]) -> None:
+        if run is not None:
             if cache_dir is not None and run.error is None:
                 Path(cache_dir).mkdir(parents=True, exist_ok=True)
-                path.write_text(json.dumps(run.to_dict(), allow_nan=False))
-        else:
-            run = cached
-        runs.append(run)
+                # written aside and renamed: an interrupt never leaves a torn entry behind
+                tmp = paths[run.case].with_suffix(".tmp")
+                tmp.write_text(json.dumps(run.to_dict(), allow_nan=False))
+                tmp.replace(paths[run.case])
         if bar is not None:
-            bar.update()
+            # the names first, unrendered, so that the bar never shows a finished case
+            bar.set_postfix_str(", ".join(running), refresh=run is None)
+            if run is not None:
+                bar.update(sum(1 for c in cases if c.name == run.case))
+
+    hints = _expected_runtimes(cache_dir, todo, level)
+    fresh = run_parallel(todo, level, workers, progress=arrived, expected_s=hints)
+    runs.update(zip(todo, fresh, strict=True))
     if bar is not None:
         bar.close()
-    return runs
+    return [runs[c.name] for c in cases]
+
+
+def _expected_runtimes(
+    cache_dir: Path | None, names: Sequence[str], level: str
+) -> dict[str, float]:
+    """Run time [s] of each case's newest cache entry, stale or not: a scheduling hint.
+
+    An entry of an older library version no longer counts as a result, but its run time
+    still tells which cases are slow, so that those start first.
+    """
+    if cache_dir is None:
+        return {}
+    out: dict[str, float] = {}
+    for name in names:
+        entries = sorted(Path(cache_dir).glob(f"{name}-{level}-*.json"), key=_mtime)
+        for path in reversed(entries):
+            try:
+                out[name] = float(json.loads(path.read_text())["runtime_s"])
+                break
+            except (OSError, ValueError, KeyError, TypeError):
+                continue  # a torn or foreign file is no hint
+    return out
+
+
+def _mtime(path: Path) -> float:
+    try:
+        return path.stat().st_mtime
+    except OSError:
+        return 0.0
 
 
 def environment() -> dict[str, str]:

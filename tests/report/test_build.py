@@ -44,3 +44,21 @@ def test_environment_lists_the_stack():
     env = environment()
     for key in ("pigfem", "python", "numpy", "scipy", "scikit-fem", "gmsh", "vtk", "cpu", "date"):
         assert key in env
+
+
+def test_parallel_run_cases_keeps_the_order_and_the_values_and_fills_the_cache(tmp_path):
+    names = ["wall_force_table51", "shore_table_b1", "hertz_formulas"]
+    serial = run_cases(names, "quick", cache_dir=None, progress=False, workers=1)
+    cache = tmp_path / "cache"
+    pooled = run_cases(names, "quick", cache_dir=cache, progress=True, workers=2)
+    assert [r.case for r in pooled] == names
+    for a, b in zip(serial, pooled, strict=True):
+        assert [(r.quantity, r.value, r.passed) for r in b.results] == [
+            (r.quantity, r.value, r.passed) for r in a.results
+        ]
+    assert sorted(p.name.split("-")[0] for p in cache.glob("*.json")) == sorted(names)
+    assert not list(cache.glob("*.tmp"))
+    # all cached now: nothing runs, the order still follows the names
+    again = run_cases(names[::-1], "quick", cache_dir=cache, progress=False, workers=2)
+    assert [r.case for r in again] == names[::-1]
+    assert [r.runtime_s for r in again] == [r.runtime_s for r in pooled[::-1]]
