@@ -28,9 +28,9 @@ __all__ = ["DiskModel", "TipLoad"]
 #: the thesis's oversize resolution (0.1 %) and far above round-off
 _OUTERMOST_RTOL = 1e-7
 _MAX_OVERSIZE_CORRECTIONS = 12
-#: first step of a drive, as a fraction of the move: the whole move once a secant through
-#: two converged targets predicts the state, quarters from a single state
-_ONE_STEP, _FIRST_STEP = 1.0, 0.25
+#: first step of a drive, as a fraction of the move: the whole move, halved on failure (with
+#: the secant of two converged targets as predictor, or the tangent step from one state)
+_FIRST_STEP = 1.0
 #: the outermost point is driven directly once it moves inward at least this fast with the
 #: rim centre (d r_max / d u_centre); below, it is near the turn from its first outward
 #: motion, where its displacement is a poor control parameter
@@ -244,14 +244,14 @@ class DiskModel(DiskFEM):
     def _drive(self, dof, goal, converged, opts, initial=None):
         """Drive ``dof`` to ``goal`` [m] from the last converged state (unloaded if none).
 
-        With two converged states the first step is predicted along their secant and the
-        whole move is tried in one step (halved on failure); from fewer, in quarters.
+        The whole move is tried in one step (halved on failure), predicted along the secant
+        of two converged states or, from one, by the tangent step of the bordered Newton.
         """
         from pigfem.fem.newton import StepOptions
 
         start = converged[-1] if converged else None
         if initial is None:
-            initial = _ONE_STEP if len(converged) >= 2 else _FIRST_STEP
+            initial = _FIRST_STEP
         sol = self.problem.solve_controlled(
             dof,
             goal,
