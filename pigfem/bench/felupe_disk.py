@@ -20,9 +20,9 @@ FELUPE_MISSING = "FElupe is not installed (pip install 'pigfem[peer]')"
 
 #: pigfem's force floor of the residual scale, relative to mu x volume / length
 _FORCE_FLOOR = 1e-3
-#: the step schedule of DiskModel: quarters of a move from fewer than two converged
-#: targets (at most halves), the whole move along the secant of the last two
-_FIRST_STEP, _MAX_FIRST, _MIN_STEP, _GROW, _EASY = 0.25, 0.5, 1.0 / 512.0, 2.0, 5
+#: the step schedule of DiskModel: the whole move first, halved on failure, grown after easy
+#: steps (at most to the whole move)
+_FIRST_STEP, _MAX_FIRST, _MIN_STEP, _GROW, _EASY = 1.0, 0.5, 1.0 / 512.0, 2.0, 5
 #: pigfem's P2 quadrature degree on triangles (2 x order) and on facets (one more)
 _INTORDER = 4
 #: a shape-function gradient differing from central differences (step 1e-6, error ~1e-10)
@@ -358,7 +358,8 @@ class FelupeDisk:
 
         ``past`` are earlier converged states (oldest first); a step's first iterate lies on
         the secant of the last two states (in the control value), else it is the last state
-        with the control DOF moved. A failed step is halved.
+        (the bordered Newton's first iteration is then the tangent step). A failed step is
+        halved.
         """
         from pigfem.core.errors import ConvergenceError
 
@@ -374,8 +375,7 @@ class FelupeDisk:
                 t_new = goal
             za, zb = (history[-2], history[-1]) if len(history) >= 2 else (None, history[-1])
             if za is None or zb[k] == za[k]:
-                zp = zb.copy()
-                zp[k] = t_new
+                zp = zb.copy()  # the first bordered iteration is then the tangent step
             else:
                 zp = zb + (zb - za) * (t_new - zb[k]) / (zb[k] - za[k])
             out = self._newton(zp, t_new)
@@ -416,7 +416,7 @@ class FelupeDisk:
         z = np.zeros(self.free.size + 1)
         converged, fc, its, sts = [], [], [], []
         for rp in r_pipe:
-            initial = 1.0 if len(converged) >= 2 else _FIRST_STEP
+            initial = _FIRST_STEP
             z, n_steps, n_iter = self._drive(z, -(d.rs - float(rp)), converged[:-1], initial)
             converged = [*converged[-1:], z]
             fc.append(float(z[-1]) * self.fr_unit)

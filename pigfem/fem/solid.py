@@ -29,6 +29,7 @@ from pigfem.fem.conditions import (
     pair_field,
 )
 from pigfem.fem.constitutive import model_for
+from pigfem.fem.control import bordered, secant_predictor
 from pigfem.fem.forms import FacetForms, SolidForms, _check_kinematics, l2_error, scatter_vector
 from pigfem.fem.newton import (
     DEFAULT_OPTIONS,
@@ -36,10 +37,8 @@ from pigfem.fem.newton import (
     NewtonOptions,
     PathResult,
     StepOptions,
-    bordered,
     continuation,
     jacobian_error,
-    secant_predictor,
     sparse_solve,
 )
 
@@ -409,7 +408,7 @@ class SolidProblem:
 
         Notes
         -----
-        The bordered Newton system of :func:`pigfem.fem.newton.bordered` (Crisfield 1991,
+        The bordered Newton system of :func:`pigfem.fem.control.bordered` (Crisfield 1991,
         Sec. 9.2) in ``(q, lambda)`` stays nonsingular at load limit points.
         """
         k = int(self._red_index[dof]) if 0 <= dof < self.ndofs else -1
