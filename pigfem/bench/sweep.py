@@ -14,8 +14,9 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from pigfem.core.errors import PigfemError
+from pigfem.core.threads import single_threaded_children
 from pigfem.sweep.models import Model
-from pigfem.sweep.run import _single_threaded_env, dask_executor, process_pool, run_sweep
+from pigfem.sweep.run import dask_executor, process_pool, run_sweep
 from pigfem.sweep.spec import SweepSpec, parse_spec
 
 __all__ = ["bench_sweep"]
@@ -95,7 +96,7 @@ def bench_sweep(
     walls: dict[str, list] = {k: [] for k in names}
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)
-        with _single_threaded_env():
+        with single_threaded_children():
             pools = {1: process_pool(1), 2: process_pool(2)}
         try:
             for w, ex in pools.items():

@@ -65,6 +65,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pigfem.core.errors import InputError, PigfemError
+from pigfem.core.threads import THREAD_VARS, single_threaded_children
 from pigfem.sweep.plot import plot_sweep
 from pigfem.sweep.spec import load_spec, parse_spec
 from pigfem.sweep.store import CsvStore, columns_of, write_parquet
@@ -83,7 +84,6 @@ __all__ = [
 
 #: BLAS and OpenMP thread variables pinned to 1 in the workers: the points are the
 #: parallelism, and oversubscribed BLAS threads only slow each other down
-THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
 #: error messages are cut to this many characters (and to one line) in the output file
 ERROR_CHARS = 500
 #: points kept submitted per worker: enough to keep workers busy, few enough to stop fast
@@ -154,21 +154,6 @@ def _init_worker() -> None:
     threading.Thread(target=watch, daemon=True, name="pigfem-orphan-watch").start()
 
 
-@contextmanager
-def _single_threaded_env():
-    """Pin the thread variables while worker processes are spawned (they inherit them)."""
-    old = {v: os.environ.get(v) for v in THREAD_VARS}
-    os.environ.update({v: "1" for v in THREAD_VARS})
-    try:
-        yield
-    finally:
-        for v, val in old.items():
-            if val is None:
-                os.environ.pop(v, None)
-            else:
-                os.environ[v] = val
-
-
 def process_pool(workers: int | None = None) -> cf.ProcessPoolExecutor:
     """A ``ProcessPoolExecutor`` with the ``spawn`` start method (no fork of BLAS threads or
     gmsh state) and one BLAS thread per worker.
@@ -215,7 +200,7 @@ def dask_executor(scheduler: str | None = None, local_workers: int | None = None
     if local_workers is not None:
         if local_workers < 1:
             raise InputError(f"local Dask workers must be >= 1, got {local_workers}")
-        with _single_threaded_env():
+        with single_threaded_children():
             cluster = LocalCluster(
                 n_workers=local_workers, threads_per_worker=1, dashboard_address=None
             )
@@ -378,7 +363,7 @@ def run_sweep(
             own = executor is None
             n_workers = workers or os.cpu_count() or 1
             window = in_flight or (IN_FLIGHT_PER_WORKER * n_workers if own else 64)
-            with _single_threaded_env():
+            with single_threaded_children():
                 ex = process_pool(n_workers) if own else executor
             bar = tqdm(
                 total=len(points),

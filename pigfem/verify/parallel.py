@@ -24,20 +24,19 @@ from __future__ import annotations
 import multiprocessing
 import os
 import time
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from concurrent import futures as cf
 from concurrent.futures.process import BrokenProcessPool
-from contextlib import contextmanager
 from typing import Any
 
 from pigfem.core.errors import InputError
+from pigfem.core.threads import single_threaded_children
 from pigfem.verify.case import LEVELS, CaseRun
 from pigfem.verify.discovery import get_case
 
-__all__ = ["THREAD_VARS", "run_parallel"]
+__all__ = ["run_parallel"]
 
 #: thread-count variables of OpenBLAS, MKL, OpenMP and numexpr, pinned to 1 in the workers
-THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
 
 #: ``progress(run, running)``: see :func:`run_parallel`
 Progress = Callable[[CaseRun | None, list[str]], None]
@@ -150,7 +149,7 @@ def _run_pool(
     lost: list[int] = []
     with _pool(n_workers) as pool:
         # the workers are spawned by the submissions, so only these need the pinned threads
-        with _single_threaded_children():
+        with single_threaded_children():
             futs = {pool.submit(_work, names[i], level): i for i in order}
         try:
             for fut in cf.as_completed(futs):
@@ -195,7 +194,7 @@ def _rerun_isolated(
                 progress(None, [names[i]])
             if pool is None:
                 pool = _pool(1)
-                with _single_threaded_children():
+                with single_threaded_children():
                     fut = pool.submit(_work, names[i], level)
             else:
                 fut = pool.submit(_work, names[i], level)
@@ -242,28 +241,6 @@ def _pool(n_workers: int) -> cf.ProcessPoolExecutor:
         max_workers=n_workers,
         mp_context=multiprocessing.get_context("spawn"),
     )
-
-
-@contextmanager
-def _single_threaded_children() -> Iterator[None]:
-    """Pin the thread variables to 1 while worker processes are spawned.
-
-    A spawned worker imports numpy (and so loads BLAS, which reads these variables once)
-    while it unpickles its first task, before any code of ours could set them, and even a
-    pool initializer comes too late, since importing it imports numpy: the variables must be
-    in the environment the worker is started with, which it inherits. The parent's own values
-    are restored after.
-    """
-    old = {v: os.environ.get(v) for v in THREAD_VARS}
-    os.environ.update(dict.fromkeys(THREAD_VARS, "1"))
-    try:
-        yield
-    finally:
-        for v, val in old.items():
-            if val is None:
-                os.environ.pop(v, None)
-            else:
-                os.environ[v] = val
 
 
 def _work(name: str, level: str) -> dict[str, Any]:

@@ -7,6 +7,7 @@ from concurrent.futures.process import BrokenProcessPool
 import pytest
 
 from pigfem.core.errors import InputError
+from pigfem.core.threads import THREAD_VARS, single_threaded_children
 from pigfem.verify import parallel
 from pigfem.verify.parallel import run_parallel
 
@@ -61,12 +62,12 @@ def test_bad_names_and_arguments_raise_before_any_work():
 
 
 def test_workers_run_with_one_blas_thread_and_the_parent_keeps_its_setting():
-    before = {v: os.environ.get(v) for v in parallel.THREAD_VARS}
+    before = {v: os.environ.get(v) for v in THREAD_VARS}
     with parallel._pool(1) as pool:
-        with parallel._single_threaded_children():
+        with single_threaded_children():
             fut = pool.submit(os.getenv, "OPENBLAS_NUM_THREADS")
         assert fut.result() == "1"
-    assert {v: os.environ.get(v) for v in parallel.THREAD_VARS} == before
+    assert {v: os.environ.get(v) for v in THREAD_VARS} == before
 
 
 class _DyingPool:
