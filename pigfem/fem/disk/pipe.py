@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pigfem.core.errors import ConvergenceError, InputError
+from pigfem.core.errors import InputError
 from pigfem.core.sealing_disk import SealingDisk
 from pigfem.fem.disk.base import DiskFEM, DiskPoint, DiskSweep
 
@@ -26,12 +26,6 @@ __all__ = ["PipeContact", "PipeContactModel"]
 #: the faces that may touch the wall: the rim, its chamfer and the front face (when the
 #: rim rotates far, the front face turns towards the wall)
 CONTACT_GROUPS = ("rim", "chamfer", "face_front")
-#: first step of a target, as a fraction of the pipe radius move: the whole move when the
-#: secant of the last two targets predicts the state, halves before
-_ONE_STEP, _FIRST_STEP = 1.0, 0.5
-#: the secant of the last two targets predicts a target at most this many of their spacings
-#: beyond the last (further out the extrapolation is no better than the last state)
-_SECANT_REACH = 2.0
 
 
 @dataclass(frozen=True)
@@ -119,29 +113,6 @@ class PipeContactModel(DiskFEM):
         self.contact.obstacle = RigidCylinder(float(pipe_radius))
         return self.contact.state(x, 1.0)
 
-    def _predicted(self, x0, options):
-        """The contact solve from a predicted state in one step, or None where it fails (the
-        multipliers are then restored and the target is approached from the last state)."""
-        from pigfem.fem.contact import solve_contact
-        from pigfem.fem.newton import StepOptions
-        from pigfem.fem.solid import SolidSolution
-
-        saved = self.contact.multiplier.copy()
-        steps = StepOptions(initial=_ONE_STEP, maximum=1.0, minimum=_ONE_STEP)
-        try:
-            sol, _ = solve_contact(
-                self.problem,
-                [self.contact],
-                1.0,
-                start=SolidSolution(x0, 0.0, None),
-                options=options,
-                steps=steps,
-            )
-        except ConvergenceError:
-            self.contact.multiplier = saved
-            return None
-        return sol
-
     def _point(self, x, r_pipe, steps, iterations) -> DiskPoint:
         st = self.contact_state(x, r_pipe)
         tracked = st.penetration <= 1e-3 * self.contact.h
@@ -182,27 +153,17 @@ class PipeContactModel(DiskFEM):
 
         targets, radii = self._targets(oversizes_pct)
         self.contact.multiplier = np.zeros_like(self.contact.multiplier)
-        # the last two converged (pipe radius, state): the next target starts on their secant
-        past: list[tuple[float, np.ndarray]] = []
         state = {"x": np.zeros(self.problem.ndofs), "r_old": self.disk.rs, "started": False}
+        steps = StepOptions(initial=0.5, maximum=1.0, minimum=1.0 / 1024.0)
 
         def advance(i, target, done):
             r_pipe = float(radii[i])
             self.contact.obstacle = RigidCylinder(r_pipe, start=float(state["r_old"]))
             start = SolidSolution(state["x"], 0.0, None) if state["started"] else None
-            steps = StepOptions(initial=_FIRST_STEP, maximum=1.0, minimum=1.0 / 1024.0)
-            sol = None
-            if len(past) == 2:
-                (ra, xa), (rb, xb) = past
-                if abs(r_pipe - rb) <= _SECANT_REACH * abs(rb - ra):
-                    sol = self._predicted(xb + (xb - xa) * (r_pipe - rb) / (rb - ra), options)
-            if sol is None:
-                sol, _ = solve_contact(
-                    self.problem, [self.contact], 1.0, start=start, options=options, steps=steps
-                )
+            sol, _ = solve_contact(
+                self.problem, [self.contact], 1.0, start=start, options=options, steps=steps
+            )
             state.update(x=sol.x, r_old=r_pipe, started=True)
-            past.append((r_pipe, sol.x))
-            del past[:-2]
             return sol.x, self._point(sol.x, r_pipe, len(sol.path.steps), sol.iterations)
 
         def failed(i, target):
