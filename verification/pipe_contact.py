@@ -6,7 +6,7 @@ friction backward (-z, the pig travels +z); Fcirc is the integrated contact pres
 radian. It is compared with the tip-load :class:`~pigfem.fem.disk.tip.DiskModel` (the thesis's
 frictional rim load, spread over the front corner) at mu = 0, 0.25, 0.3, 0.9 for bh-53 (the
 53.25 % disk), and runs 0-7 % for the three clamping rates (bh-53, bh-62, bh-76) with Hencky
-(SVK loses material stability at the 76 % disk's spacer edge past about 3.7 %).
+(SVK loses material stability at the 76 % disk's spacer edge between 2 and 3 %).
 
 Findings. With friction the disk bends back at once; the sharp front corner touches the
 wall (a corner contact, about one element long: the pressure is a concentrated line load),

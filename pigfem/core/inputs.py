@@ -19,7 +19,7 @@ so the same words mean the same thing everywhere:
   closest analogue to a commercial "linear elastic with large deformation" material and,
   unlike St.Venant-Kirchhoff, does not soften in compression (St.Venant-Kirchhoff's
   stress-stretch curve has a maximum at a principal stretch of ``1/sqrt(3)``, which the 76 %
-  clamped disk reaches near 3.7 % oversize).
+  clamped disk passes between 2 and 3 % oversize).
 
 Examples
 --------
