@@ -160,24 +160,7 @@ def figures(run, outdir):
     from pigfem.lubrication import StribeckCurve, plot_stribeck
 
     s = run.series["stribeck"]
-    curve = StribeckCurve(
-        **{
-            k: np.asarray(s[k])
-            for k in (
-                "speed",
-                "lubrication",
-                "mu",
-                "mu_asperity",
-                "mu_fluid",
-                "film_height_mean",
-                "film_height_min",
-                "force_conservation",
-                "iterations",
-            )
-        },
-        mu_dry=0.9,
-        runtime_s=0.0,
-    )
+    curve = StribeckCurve.from_arrays(s, mu_dry=0.9)
     return [
         plot_stribeck(
             curve,

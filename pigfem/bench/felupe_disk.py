@@ -22,7 +22,7 @@ FELUPE_MISSING = "FElupe is not installed (pip install 'pigfem[peer]')"
 _FORCE_FLOOR = 1e-3
 #: the step schedule of DiskModel: the whole move first, halved on failure, grown after easy
 #: steps (at most to the whole move)
-_FIRST_STEP, _MAX_FIRST, _MIN_STEP, _GROW, _EASY = 1.0, 0.5, 1.0 / 512.0, 2.0, 5
+_FIRST_STEP, _MIN_STEP, _GROW, _EASY = 1.0, 1.0 / 512.0, 2.0, 5
 #: pigfem's P2 quadrature degree on triangles (2 x order) and on facets (one more)
 _INTORDER = 4
 #: a shape-function gradient differing from central differences (step 1e-6, error ~1e-10)
@@ -353,7 +353,7 @@ class FelupeDisk:
                 r, J, rn = self._bordered(z, target)
         return None
 
-    def _drive(self, z0, goal, past, initial):
+    def _drive(self, z0, goal, past):
         """Move the control DOF from its value in ``z0`` to ``goal`` [m] in steps.
 
         ``past`` are earlier converged states (oldest first); a step's first iterate lies on
@@ -367,7 +367,7 @@ class FelupeDisk:
         t, z = float(z0[k]), z0
         history = [*past[-2:], z0]
         span = goal - t
-        h, hmax = initial, max(_MAX_FIRST, initial)
+        h, hmax = _FIRST_STEP, 1.0
         steps = iters = 0
         while (goal - t) * np.sign(span) > 1e-12 * abs(span):
             t_new = t + h * span
@@ -416,8 +416,7 @@ class FelupeDisk:
         z = np.zeros(self.free.size + 1)
         converged, fc, its, sts = [], [], [], []
         for rp in r_pipe:
-            initial = _FIRST_STEP
-            z, n_steps, n_iter = self._drive(z, -(d.rs - float(rp)), converged[:-1], initial)
+            z, n_steps, n_iter = self._drive(z, -(d.rs - float(rp)), converged[:-1])
             converged = [*converged[-1:], z]
             fc.append(float(z[-1]) * self.fr_unit)
             its.append(n_iter)

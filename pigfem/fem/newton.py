@@ -437,7 +437,7 @@ def continuation(
     h = steps.initial
     records = []
     history = [*[(float(s), np.asarray(y, dtype=float)) for s, y in history][-2:], (t, z)]
-    n_given = len(history) - 1
+    n_given = len(history) - 1  # states of earlier paths: for the predictor, not the result
     while (end - t) * np.sign(span) > 1e-12 * abs(span):
         t_new = t + h * span
         if (t_new - end) * np.sign(span) > 0:
@@ -452,9 +452,8 @@ def continuation(
             records.append(StepRecord(float(t_new), out.iterations, out.residuals))
             t, z = t_new, out.z
             history.append((t, z))
-            if len(history) > 3 and not keep_states:
-                history.pop(0 if n_given else 1)
-                n_given = max(n_given - 1, 0)
+            if not keep_states:
+                del history[:-2]  # a predictor extrapolates from the last two states
             if out.iterations <= steps.easy_iterations:
                 h = min(h * steps.grow, steps.maximum)
             continue

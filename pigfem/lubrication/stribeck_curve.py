@@ -29,24 +29,41 @@ class StribeckCurve:
     mu_dry: float
     runtime_s: float
 
+    #: the per-speed arrays (the other fields are scalars)
+    ARRAYS = (
+        "speed",
+        "lubrication",
+        "mu",
+        "mu_asperity",
+        "mu_fluid",
+        "film_height_mean",
+        "film_height_min",
+        "force_conservation",
+        "iterations",
+    )
+
     def to_dict(self) -> dict:
         """JSON-ready lists (SI units)."""
-        out = {
-            k: np.asarray(getattr(self, k)).tolist()
-            for k in (
-                "speed",
-                "lubrication",
-                "mu",
-                "mu_asperity",
-                "mu_fluid",
-                "film_height_mean",
-                "film_height_min",
-                "force_conservation",
-                "iterations",
-            )
-        }
+        out = {k: np.asarray(getattr(self, k)).tolist() for k in self.ARRAYS}
         out.update(mu_dry=self.mu_dry, runtime_s=self.runtime_s)
         return out
+
+    @classmethod
+    def from_arrays(cls, arrays, *, mu_dry: float, runtime_s: float = 0.0) -> StribeckCurve:
+        """A curve from the lists of :meth:`to_dict` (a stored series) and its scalars.
+
+        Parameters
+        ----------
+        arrays : mapping
+            The :attr:`ARRAYS` by name (other keys are ignored).
+        mu_dry : float
+            Dry friction coefficient [-].
+        runtime_s : float
+            Run time of the curve [s].
+        """
+        return cls(
+            **{k: np.asarray(arrays[k]) for k in cls.ARRAYS}, mu_dry=mu_dry, runtime_s=runtime_s
+        )
 
 
 def stribeck(

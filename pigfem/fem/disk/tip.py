@@ -31,6 +31,8 @@ _MAX_OVERSIZE_CORRECTIONS = 12
 #: first step of a drive, as a fraction of the move: the whole move, halved on failure (with
 #: the secant of two converged targets as predictor, or the tangent step from one state)
 _FIRST_STEP = 1.0
+#: smallest step of a drive before it gives up, as a fraction of the move
+_MIN_STEP = 1.0 / 512.0
 #: the outermost point is driven directly once it moves inward at least this fast with the
 #: rim centre (d r_max / d u_centre); below, it is near the turn from its first outward
 #: motion, where its displacement is a poor control parameter
@@ -241,7 +243,7 @@ class DiskModel(DiskFEM):
             progress=progress,
         )
 
-    def _drive(self, dof, goal, converged, opts, initial=None):
+    def _drive(self, dof, goal, converged, opts):
         """Drive ``dof`` to ``goal`` [m] from the last converged state (unloaded if none).
 
         The whole move is tried in one step (halved on failure), predicted along the secant
@@ -250,15 +252,13 @@ class DiskModel(DiskFEM):
         from pigfem.fem.newton import StepOptions
 
         start = converged[-1] if converged else None
-        if initial is None:
-            initial = _FIRST_STEP
         sol = self.problem.solve_controlled(
             dof,
             goal,
             start=start,
             history=converged[:-1],
             options=opts,
-            steps=StepOptions(initial=initial, maximum=max(0.5, initial), minimum=1.0 / 512.0),
+            steps=StepOptions(initial=_FIRST_STEP, maximum=1.0, minimum=_MIN_STEP),
         )
         return sol, len(sol.path.steps), sol.iterations
 
@@ -292,17 +292,15 @@ class DiskModel(DiskFEM):
             sol, steps, its = self._drive(self.control_dof, -(d.rs - r_pipe), (), opts)
             sol, k, it = self._drive_outermost_secant(sol, r_pipe, target, done, opts)
             return sol, steps + k, its + it
-        sol, base = converged[-1], converged
+        sol = converged[-1]
         if len(converged) < 2 or self._handover_slope(converged) < _HANDOVER_SLOPE:
             # near the start the driven corner turns from outward to inward: a poor control
             return self._drive_outermost_secant(sol, r_pipe, target, done, opts)
         steps = its = 0
         u_c0 = float(sol.x[self.control_dof])
         dof, r_ref = self._outermost_dof(sol.x)
-        if abs(self.outermost_radius(sol.x) - r_pipe) <= _OUTERMOST_RTOL * d.rs:
-            return sol, steps, its
         try:
-            new, k, it = self._drive(dof, r_pipe - r_ref, base, opts)
+            new, k, it = self._drive(dof, r_pipe - r_ref, converged, opts)
         except ConvergenceError:
             new = None
         if new is not None:
@@ -343,9 +341,7 @@ class DiskModel(DiskFEM):
                         )
             prev = (u_c, miss)
             # a correction is a short move from a converged state: one step usually does
-            sol, k, it = self._drive(
-                self.control_dof, u_c - miss / self._slope, [sol], opts, initial=1.0
-            )
+            sol, k, it = self._drive(self.control_dof, u_c - miss / self._slope, [sol], opts)
             n_steps, n_iter = n_steps + k, n_iter + it
         raise ConvergenceError(
             f"outermost rim point did not settle on the pipe radius at {target:g} % oversize",
