@@ -201,21 +201,28 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
     def kernel(r, n):
         return kelvin_UT(r, n, nu, ls)
 
+    def kernel_first(r, n):
+        return kelvin_UT(r, n, nu, ls, components_first=True)
+
     block = max(1, _BLOCK_POINTS // (4 * n_el))
     for start in range(0, n_nodes, block):  # blocks of rows; each block is one array expression
         rows = np.arange(start, min(start + block, n_nodes))
+        nr = len(rows)
         ii = np.repeat(rows, n_el)
-        ee = np.tile(np.arange(n_el), len(rows))
+        ee = np.tile(np.arange(n_el), nr)
         x0 = mesh.nodes[ii]
         dist, xf = distance_to_elements(mesh, x0, ee)
         cls = classify(dist, mesh.lengths[ee], allow_on_element=True)
-        # pair, local node, (U, T), l, m; the far rule everywhere, then the closer pairs
-        out = integrate_dense_far(mesh, mesh.nodes[rows], kernel).reshape(len(ii), 2, 2, 2, 2)
+        # (local node, U/T, l, m, pair), components first so that every sum and copy runs
+        # on contiguous rows: the far rule everywhere, then the closer pairs
+        out = integrate_dense_far(mesh, mesh.nodes[rows], kernel_first, components_first=True)
+        out = out.reshape(16, nr * n_el)
         for c, kind in ((1, "mid"), (2, "near")):
             sel = np.flatnonzero(cls == c)
             if sel.size:
                 xq, wq = pair_rule(kind, xf[sel] if kind == "near" else None)
-                out[sel] = integrate_pairs(mesh, x0[sel], ee[sel], xq, wq, kernel)
+                vals = integrate_pairs(mesh, x0[sel], ee[sel], xq, wq, kernel)
+                out[:, sel] = vals.reshape(sel.size, 16).T
         own = mesh.conn[ee] == ii[:, None]
         touching = (dist < NEAR_LIMIT * mesh.lengths[ee]) & ~own.any(axis=1)
         if np.any(touching):
@@ -224,12 +231,13 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
                 "does not belong to: the boundary touches itself"
             )
         sp_pair, sp_local = np.nonzero(own)
-        out[sp_pair, :, 0] = _singular_G(mesh, ee[sp_pair], sp_local, nu, ls)
-        out[sp_pair, sp_local, 1] = 0.0  # strongly singular: from the rigid-body identity
+        out = out.reshape(2, 2, 2, 2, nr * n_el)
+        out[:, 0, :, :, sp_pair] = _singular_G(mesh, ee[sp_pair], sp_local, nu, ls)
+        out[sp_local, 1, :, :, sp_pair] = 0.0  # strongly singular: from the rigid-body identity
         for kind, target in ((0, G), (1, H)):
-            blk = out[:, :, kind].reshape(len(rows), n_el, 2, 2, 2)
-            x = blk.transpose(1, 2, 0, 3, 4).reshape(2 * n_el, -1)
-            glob = (incid @ x).reshape(n_nodes, len(rows), 2, 2)
+            # rows (element, local node) of the incidence product, columns (node, l, m)
+            x = out[:, kind].reshape(2, 2, 2, nr, n_el).transpose(4, 0, 3, 1, 2)
+            glob = (incid @ x.reshape(2 * n_el, nr * 4)).reshape(n_nodes, nr, 2, 2)
             target[rows] = glob.transpose(1, 2, 0, 3)
     idx = np.arange(n_nodes)
     H[idx, :, idx, :] = 0.0

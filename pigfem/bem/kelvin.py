@@ -128,13 +128,35 @@ def kelvin_T(r: np.ndarray, n: np.ndarray, nu: float) -> np.ndarray:
     return out
 
 
-def kelvin_UT(r: np.ndarray, n: np.ndarray, nu: float, length_scale: float = 1.0) -> np.ndarray:
+def kelvin_UT(
+    r: np.ndarray,
+    n: np.ndarray,
+    nu: float,
+    length_scale: float = 1.0,
+    components_first: bool = False,
+) -> np.ndarray:
     """:func:`kelvin_U` and :func:`kelvin_T` together, sharing the geometry (assembly hot path).
+
+    Parameters
+    ----------
+    r : ndarray, shape (..., 2)
+        Field point minus source point [m].
+    n : ndarray, shape (..., 2)
+        Unit outward normal at the field point [-].
+    nu : float
+        Poisson's ratio [-].
+    length_scale : float
+        Length [m] in ``ln(r / length_scale)``.
+    components_first : bool
+        Return the components on the leading axes, ``(2, 2, 2, ...)``, contiguous per
+        component (for sums over the points that follow), instead of a view with them last.
 
     Returns
     -------
     ndarray, shape (..., 2, 2, 2)
-        ``[..., 0]`` is ``U`` (per unit shear modulus), ``[..., 1]`` is ``T``.
+        ``[..., 0]`` is ``U`` (per unit shear modulus), ``[..., 1]`` is ``T``; with
+        ``components_first`` the shape is ``(2, 2, 2, ...)`` with ``[0]`` ``U`` and ``[1]``
+        ``T``.
 
     Notes
     -----
@@ -171,8 +193,9 @@ def kelvin_UT(r: np.ndarray, n: np.ndarray, nu: float, length_scale: float = 1.0
     sym *= 2.0
     np.subtract(sym, skew, out=buf[1, 0, 1])
     np.add(sym, skew, out=buf[1, 1, 0])
-    out = np.moveaxis(buf, (0, 1, 2), (-3, -2, -1))
-    return out
+    if components_first:
+        return buf
+    return np.moveaxis(buf, (0, 1, 2), (-3, -2, -1))
 
 
 def kelvin_D(r: np.ndarray, nu: float) -> np.ndarray:

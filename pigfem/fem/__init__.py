@@ -19,6 +19,8 @@ __all__, __getattr__, __dir__ = lazy_exports(
         "StepOptions": "newton",
         "newton": "newton",
         "continuation": "newton",
+        "Factorization": "linsolve",
+        "factorize": "linsolve",
         "model_for": "constitutive",
         "RigidCylinder": "contact",
         "RigidFlat": "contact",

@@ -10,12 +10,10 @@ Analysis of Solids and Structures, Vol. 1, 1991, Sec. 9.2). :func:`bordered` tur
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 from scipy import sparse
-from scipy.sparse import linalg as spla
 
+from pigfem.core.errors import ConvergenceError
 from pigfem.fem.newton import _takes_tangent
 
 __all__ = ["BorderedMatrix", "bordered", "secant_predictor"]
@@ -57,15 +55,15 @@ class BorderedMatrix:
 
     def solve(self, rhs):
         """``x`` of ``J x = rhs`` (see the class notes)."""
+        from pigfem.fem.linsolve import factorize
+
         r, c = rhs[:-1], float(rhs[-1])
-        with warnings.catch_warnings():
-            warnings.simplefilter("error", spla.MatrixRankWarning)
-            try:
-                lu = spla.splu(self.K.tocsc())
-                a = lu.solve(r)
-                v = lu.solve(self.b)
-            except (RuntimeError, spla.MatrixRankWarning):
-                return None
+        try:
+            lu = factorize(self.K)
+            a = lu.solve(r)
+            v = lu.solve(self.b)
+        except ConvergenceError:
+            return None
         vk = v[self.k]
         if not (np.all(np.isfinite(a)) and np.all(np.isfinite(v))):
             return None

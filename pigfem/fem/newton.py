@@ -10,12 +10,10 @@ prescribed displacement with the load factor as extra unknown) are followed by
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import linalg as spla
 
 from pigfem.core.errors import ConvergenceError, InputError
 
@@ -155,7 +153,8 @@ def sparse_solve(J, r):
     J : scipy.sparse matrix, or an operator with ``solve(r)`` and ``tocsc()``
         Square system matrix (any unit). An operator's own ``solve`` (e.g. the block
         elimination of :class:`pigfem.fem.control.BorderedMatrix`) is tried first; where it
-        returns None the assembled matrix is factorized.
+        returns None the assembled matrix is factorized
+        (:func:`pigfem.fem.linsolve.factorize`: LDL^T when symmetric, else LU).
     r : numpy.ndarray
         Right-hand side (units of ``J x``).
 
@@ -172,15 +171,10 @@ def sparse_solve(J, r):
         x = own(r)
         if x is not None:
             return x
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", spla.MatrixRankWarning)
-        try:
-            x = spla.spsolve(J.tocsc(), r)
-        except (RuntimeError, spla.MatrixRankWarning) as exc:
-            raise ConvergenceError(f"singular tangent matrix ({exc})") from None
-    if not np.all(np.isfinite(x)):
-        raise ConvergenceError("singular tangent matrix (non-finite correction)")
-    return x
+    from pigfem.fem.linsolve import factorize
+
+    J = J.tocsr() if hasattr(J, "tocsr") else J.tocsc().tocsr()
+    return factorize(J).solve(r)
 
 
 def jacobian_error(fun, z, step: float, scale=None, seed: int = 0) -> float:

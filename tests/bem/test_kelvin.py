@@ -62,6 +62,15 @@ def test_fused_kernel_matches_separate_ones():
     np.testing.assert_allclose(ut[..., 1, :, :], kelvin_T(r, n, 0.3), rtol=FUSED_ROUND_OFF)
 
 
+def test_fused_kernel_components_first_is_the_same_array():
+    r = np.random.default_rng(2).normal(size=(4, 6, 2))
+    n = np.broadcast_to(N, r.shape)
+    last = kelvin_UT(r, n, 0.3, 2.5)
+    first = kelvin_UT(r, n, 0.3, 2.5, components_first=True)
+    assert first.shape == (2, 2, 2, 4, 6) and first.flags.c_contiguous
+    np.testing.assert_array_equal(np.moveaxis(first, (0, 1, 2), (-3, -2, -1)), last)
+
+
 def test_kelvin_at_half_is_the_stokeslet_and_stresslet():
     r = X - X0
     np.testing.assert_allclose(kelvin_U(r, 0.5), stokeslet(r), rtol=STOKES_LIMIT)

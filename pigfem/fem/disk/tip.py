@@ -319,7 +319,11 @@ class DiskModel(DiskFEM):
         goal = (
             float(sol.x[self.control_dof]) - (self.outermost_radius(sol.x) - r_pipe) / self._slope
         )
-        sol, n_steps, n_iter = self._drive(self.control_dof, goal, [sol], opts)
+        # the corrections move the rim centre back and forth along one path: each starts on
+        # the secant of the last two states of that path, a free predictor
+        path = [sol]
+        sol, n_steps, n_iter = self._drive(self.control_dof, goal, path, opts)
+        path = [path[-1], sol]
         prev, wrong_way = None, 0
         for _ in range(_MAX_OVERSIZE_CORRECTIONS):
             u_c = float(sol.x[self.control_dof])
@@ -341,7 +345,8 @@ class DiskModel(DiskFEM):
                         )
             prev = (u_c, miss)
             # a correction is a short move from a converged state: one step usually does
-            sol, k, it = self._drive(self.control_dof, u_c - miss / self._slope, [sol], opts)
+            sol, k, it = self._drive(self.control_dof, u_c - miss / self._slope, path, opts)
+            path = [path[-1], sol]
             n_steps, n_iter = n_steps + k, n_iter + it
         raise ConvergenceError(
             f"outermost rim point did not settle on the pipe radius at {target:g} % oversize",
