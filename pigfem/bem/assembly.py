@@ -16,7 +16,9 @@ to one dense system solved by LAPACK (``getrf``/``getrs``).
 
 from __future__ import annotations
 
+import os
 import warnings
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,6 +51,16 @@ __all__ = [
 _BLOCK_POINTS = 2**17
 #: reciprocal condition number below which the system is refused as singular
 RCOND_MIN = 1e-14
+
+
+def _assembly_threads() -> int:
+    """Threads of the block assembly: the BLAS thread budget of this process (one in a
+    worker of the verification or sweep pools, which pin it), else the cores."""
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        val = os.environ.get(var, "")
+        if val.isdigit() and int(val) > 0:
+            return int(val)
+    return os.cpu_count() or 1
 
 
 def shear_modulus(E: float, nu: float) -> float:
@@ -205,7 +217,9 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
         return kelvin_UT(r, n, nu, ls, components_first=True)
 
     block = max(1, _BLOCK_POINTS // (4 * n_el))
-    for start in range(0, n_nodes, block):  # blocks of rows; each block is one array expression
+
+    def assemble_rows(start):
+        """The rows of one block: one array expression over (row x element x Gauss point)."""
         rows = np.arange(start, min(start + block, n_nodes))
         nr = len(rows)
         ii = np.repeat(rows, n_el)
@@ -239,6 +253,16 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
             x = out[:, kind].reshape(2, 2, 2, nr, n_el).transpose(4, 0, 3, 1, 2)
             glob = (incid @ x.reshape(2 * n_el, nr * 4)).reshape(n_nodes, nr, 2, 2)
             target[rows] = glob.transpose(1, 2, 0, 3)
+
+    starts = range(0, n_nodes, block)
+    workers = min(_assembly_threads(), len(starts))
+    if workers > 1:
+        # numpy releases the GIL in its array loops: the blocks write disjoint rows of G, H
+        with ThreadPoolExecutor(workers) as pool:
+            list(pool.map(assemble_rows, starts))
+    else:
+        for start in starts:
+            assemble_rows(start)
     idx = np.arange(n_nodes)
     H[idx, :, idx, :] = 0.0
     H[idx, :, idx, :] = -H.sum(axis=2)

@@ -95,10 +95,17 @@ class _Symbolic:
 _symbolic: list[_Symbolic] = []
 
 
-def _lookup(K) -> _Symbolic:
+def _cached(K) -> _Symbolic | None:
     for entry in _symbolic:
         if entry.pattern.matches(K):
             return entry
+    return None
+
+
+def _lookup(K) -> _Symbolic:
+    entry = _cached(K)
+    if entry is not None:
+        return entry
     entry = _Symbolic(_Pattern(K))
     _symbolic.insert(0, entry)
     del _symbolic[_CACHE_SIZE:]
@@ -166,6 +173,16 @@ class Factorization:
         except ImportError:  # a broken install: the LU still solves everything
             return None
 
+        if entry is None and symmetric is None and _cached(K) is None:
+            # a pattern not seen before (a contact active set): test the values directly, so
+            # that a matrix that is not symmetric (friction) builds no index maps
+            scale = float(np.max(np.abs(K.data))) if K.data.size else 0.0
+            if not (scale > 0.0 and np.isfinite(scale)):
+                return None
+            skew = abs(K - K.T)
+            if skew.nnz and float(skew.max()) > SYMMETRY_RTOL * scale:
+                return None
+            symmetric = True
         entry = _lookup(K) if entry is None else entry
         pat = entry.pattern
         if not (pat.symmetric_pattern and pat.has_diagonal):
