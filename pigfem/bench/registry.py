@@ -103,6 +103,18 @@ def bench_bem_vs_fem(repeat: int = 3) -> dict:
     }
 
 
+def _buckling():
+    from pigfem.bench.buckling import bench
+
+    return bench()
+
+
+def _fe_ehl():
+    from pigfem.bench.fe_ehl import bench
+
+    return bench()
+
+
 def _fem():
     from pigfem.bench.fem import bench
 
@@ -150,6 +162,8 @@ BENCHES: dict[str, Callable[[], dict]] = {
     "bem-vs-fem": bench_bem_vs_fem,
     "sweep": _sweep,
     "fem-peer": _fem_peer,
+    "buckling": _buckling,
+    "fe-ehl": _fe_ehl,
 }
 
 

@@ -1,0 +1,95 @@
+"""The critical load factor of a load-controlled axisymmetric problem, for one harmonic.
+
+The converged state ``x(lambda)`` of the solver (:meth:`SolidProblem.solve`) is followed in
+the load factor and the smallest eigenvalue of ``K_n(x(lambda))`` is driven to zero by the
+secant method; every state starts from the last one. This is the continuum counterpart of
+the classical linearized buckling load (the prebuckling state is the nonlinear one).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from pigfem.core.errors import ConvergenceError, InputError
+
+__all__ = ["CriticalLoad", "critical_load_factor"]
+
+#: secant stop: the load factor changes by less than this fraction, or the smallest
+#: eigenvalue is below EIGEN_RTOL of its unloaded value (it falls about linearly to zero, so
+#: the load factor is then as close; the eigenvalue near zero carries the Newton tolerance)
+LOAD_RTOL = 1e-8
+EIGEN_RTOL = 1e-9
+#: a secant step this small that leaves the Newton state unchanged has converged
+STALL_RTOL = 1e-6
+#: secant iterations before giving up
+MAX_SECANT = 20
+
+
+@dataclass(frozen=True)
+class CriticalLoad:
+    """Critical load factor [-], the harmonic, the state and the secant iterations."""
+
+    load_factor: float
+    n: int
+    x: object
+    iterations: int
+
+
+def critical_load_factor(problem, check, n: int, first: float) -> CriticalLoad:
+    """Load factor at which ``K_n`` of the problem's state becomes singular.
+
+    Parameters
+    ----------
+    problem : pigfem.fem.solid.SolidProblem
+        Load-controlled problem (loads scale with the load factor).
+    check : StabilityCheck
+        Stability check of ``problem`` with the perturbation's supports.
+    n : int
+        Harmonic.
+    first : float
+        First load factor to try (> 0), below the critical one.
+
+    Returns
+    -------
+    CriticalLoad
+
+    Raises
+    ------
+    ConvergenceError
+        When the secant iteration does not settle or a state fails (with the last load
+        factor reached).
+
+    Notes
+    -----
+    With :math:`\\mu(\\lambda)` the smallest eigenvalue of ``K_n``:
+    :math:`\\lambda_{k+1} = \\lambda_k - \\mu_k (\\lambda_k - \\lambda_{k-1}) /
+    (\\mu_k - \\mu_{k-1})`, from :math:`\\lambda_0 = 0` (the unloaded state) and ``first``.
+    """
+    import numpy as np
+
+    if not (np.isfinite(first) and first > 0):
+        raise InputError(f"first load factor must be > 0, got {first}")
+    x0 = np.zeros(problem.ndofs)
+    l0, m0 = 0.0, check.check(x0, [n])[0].smallest
+    m_start = m0
+    sol = problem.solve(float(first))
+    l1, m1 = float(first), check.check(sol.x, [n])[0].smallest
+    for it in range(MAX_SECANT):
+        if abs(m1) <= EIGEN_RTOL * abs(m_start):
+            return CriticalLoad(float(l1), int(n), sol.x, it)
+        if m1 == m0:
+            # the state did not move: the eigenvalue is at the noise floor of the Newton state
+            if abs(l1 - l0) <= STALL_RTOL * abs(l1):
+                return CriticalLoad(float(l1), int(n), sol.x, it)
+            break
+        l2 = l1 - m1 * (l1 - l0) / (m1 - m0)
+        if not np.isfinite(l2) or l2 <= 0:
+            break
+        sol = problem.solve(l2, start=sol)
+        l0, m0, l1, m1 = l1, m1, l2, check.check(sol.x, [n])[0].smallest
+        if abs(l1 - l0) <= LOAD_RTOL * abs(l1):
+            return CriticalLoad(float(l1), int(n), sol.x, it + 1)
+    raise ConvergenceError(
+        f"critical load of harmonic n={n} not found by the secant iteration",
+        last_converged=float(l1),
+    )

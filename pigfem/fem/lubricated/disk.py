@@ -1,0 +1,282 @@
+"""The lubricated sealing disk in the pipe: the FE disk sliding on a lubricant film.
+
+The disk state is that of :class:`~pigfem.fem.disk.pipe.PipeContactModel` (the rigid pipe
+closed on the clamped disk, Coulomb friction ``mu_dry``): its converged dry state is the
+start. The dry contact is then replaced by the lubricated contact of
+:class:`~pigfem.fem.lubricated.contact.LubricatedContact` on the rim, its chamfer and the
+front face next to the front corner (the film grid follows that boundary path), and the
+speed is continued from nearly dry (``1e-4`` m/s) to the targets. The pig travels in
+``+z``, so in the disk's frame the wall moves in ``-z``: lubricant is dragged in at the
+front, the pressure drop ``dp`` acts at the back end of the film.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pigfem.core.errors import GeometryError, InputError
+from pigfem.core.sealing_disk import SealingDisk
+from pigfem.fem.disk.base import DiskFEM
+
+__all__ = ["DiskEHL", "LubricatedDisk"]
+
+#: the continuation starts nearly dry: the film carries a negligible share at this speed
+START_SPEED = 1e-4
+#: front-face band beside the front corner included in the film [fraction of t]: the
+#: lubricant enters there, and the gap beyond has grown to millimetres
+FRONT_BAND = 0.3
+
+
+@dataclass(frozen=True)
+class DiskEHL:
+    """One converged speed of the lubricated disk (SI units, per metre of circumference).
+
+    ``fcirc`` [N/rad] is the wall-normal film plus asperity force, ``fwall = fcirc / r``,
+    ``ffriction`` the friction force opposing the pig [N/m], ``mu = ffriction / fwall``;
+    ``contact_length`` the length along the wall where the mean planes touch (asperity
+    pressure above its value at zero gap) [m]; ``z``, ``h``, ``p`` the film profiles.
+    """
+
+    speed: float
+    fcirc: float
+    fwall: float
+    ffriction: float
+    mu: float
+    h_min: float
+    h_central: float
+    fluid_share: float
+    contact_length: float
+    iterations: int
+    runtime_s: float
+    dofs: int
+    z: np.ndarray = field(repr=False)
+    h: np.ndarray = field(repr=False)
+    p: np.ndarray = field(repr=False)
+
+    @property
+    def load(self) -> float:
+        """The wall force [N/m] (the key ``load`` of the cylinder's records)."""
+        return self.fwall
+
+    def summary(self) -> dict:
+        keys = (
+            "speed",
+            "fcirc",
+            "fwall",
+            "ffriction",
+            "mu",
+            "h_min",
+            "h_central",
+            "fluid_share",
+            "contact_length",
+        )
+        out = {k: float(getattr(self, k)) for k in keys}
+        out.update(
+            load=float(self.fwall),
+            iterations=int(self.iterations),
+            runtime_s=float(self.runtime_s),
+            dofs=int(self.dofs),
+            z=self.z.tolist(),
+            h=self.h.tolist(),
+            p=self.p.tolist(),
+        )
+        return out
+
+
+class LubricatedDisk(DiskFEM):
+    """The clamped disk in the pipe with a lubricated, rough rim contact.
+
+    Parameters
+    ----------
+    disk : SealingDisk
+        Geometry (the chamfer is meshed when > 0).
+    material : pigfem.core.materials object
+        Disk material.
+    oversize_pct : float
+        Oversize [%], > 0.
+    eta : float
+        Viscosity [Pa s].
+    sigma, Ks, mu_dry : float
+        Roughness [m], Greenwood-Williamson number [-], asperity friction [-]
+        (thesis Table 5.1: 6.7e-6, 0.0115, 0.9).
+    dp : float
+        Pressure drop over the disk [Pa] (the back end of the film is at ``dp``).
+    size, refine, formulation, penalty
+        Mesh and dry-contact settings as in :class:`~pigfem.fem.disk.pipe.PipeContactModel`.
+
+    Examples
+    --------
+    The Baker Hughes disk at 3 % oversize on a coarse mesh; ``model.run([1.0])`` then
+    solves the dry contact and continues to 1 m/s (a few seconds: ``mu`` 0.90, the sharp
+    corner carries the wall force on its asperities):
+
+    >>> from pigfem.core import Hencky, get_disk
+    >>> from pigfem.fem.lubricated.disk import LubricatedDisk
+    >>> model = LubricatedDisk(get_disk("bh-53"), Hencky(12.25e6, 0.45), 3.0, size=0.0075)
+    >>> round(model.pipe_radius, 5), model.contact.dofs.shape[1]  # [m], film nodes
+    (0.1568, 21)
+    """
+
+    def __init__(
+        self,
+        disk: SealingDisk,
+        material,
+        oversize_pct: float,
+        *,
+        eta: float = 1e-3,
+        sigma: float = 6.7e-6,
+        Ks: float = 0.0115,
+        mu_dry: float = 0.9,
+        dp: float = 0.0,
+        size: float | None = None,
+        refine: int = 2,
+        formulation: str | None = None,
+        penalty: float | None = None,
+    ):
+        from pigfem.fem.contact import RigidCylinder
+        from pigfem.fem.lubricated.contact import LubricatedContact
+        from pigfem.fem.lubricated.film import Lubricant
+
+        if not (np.isfinite(oversize_pct) and oversize_pct > 0):
+            raise InputError(f"oversize must be > 0 %, got {oversize_pct}")
+        self.oversize_pct = float(oversize_pct)
+        self._settings = dict(size=size, refine=refine, formulation=formulation, penalty=penalty)
+        try:
+            self._build(disk, material, size, refine, formulation)
+        except ValueError as exc:
+            # the disk base probes the rim corners (rs, +-t/2), which a chamfer cuts away
+            raise GeometryError(
+                f"the FE disk models need the rim corners (rs, +-t/2) in the mesh: {exc} "
+                f"(chamfer {disk.chamfer:g} m)"
+            ) from exc
+        self.pipe_radius = float(disk.pipe_radius(self.oversize_pct))
+        self.lubricant = Lubricant(
+            eta=eta, speed=-START_SPEED, sigma=sigma, Ks=Ks, mu_dry=mu_dry, p_start=dp
+        )
+        mesh = self.mesh_result.mesh
+        facets = [mesh.boundaries["rim"]]
+        if "chamfer" in mesh.boundaries:
+            facets.append(mesh.boundaries["chamfer"])
+        front = mesh.boundaries["face_front"]
+        mid = mesh.p[:, mesh.facets[:, front]].mean(axis=1)
+        facets.append(front[mid[0] >= disk.rs - FRONT_BAND * disk.t])
+        self.contact = LubricatedContact(
+            self.problem,
+            np.concatenate(facets),
+            RigidCylinder(self.pipe_radius),
+            self.lubricant,
+            traction="wall",
+        )
+        self.dry = None
+        self.q = None
+        self.q_speed = None
+        self.mu_dry = float(mu_dry)
+
+    def dry_state(self):
+        """The dry pipe contact at the same oversize and ``mu_dry`` (solved once).
+
+        Returns ``(point, x, contact_length)`` of
+        :class:`~pigfem.fem.disk.pipe.PipeContactModel`.
+        """
+        if self.dry is None:
+            from pigfem.fem.disk.pipe import PipeContact, PipeContactModel
+
+            s = self._settings
+            model = PipeContactModel(
+                self.disk,
+                self.material,
+                PipeContact(self.mu_dry),
+                size=s["size"],
+                refine=s["refine"],
+                formulation=s["formulation"],
+                penalty=s["penalty"],
+            )
+            sw = model.sweep([self.oversize_pct], keep_states=True)
+            point, x = sw.points[0], sw.states[0]
+            length = model.contact_state(x, point.pipe_radius).length
+            self.dry = (point, x, length, sw.runtime_s)
+        return self.dry
+
+    def run(self, speeds, *, progress=None) -> list[DiskEHL]:
+        """Solve at increasing pig speeds [m/s] by continuation from the dry state.
+
+        Raises
+        ------
+        ConvergenceError
+            Naming the last converged speed [m/s].
+        """
+        from pigfem.fem.lubricated.solver import solve_at_speed, speed_continuation
+
+        u = np.asarray(speeds, dtype=float)
+        if u.ndim != 1 or u.size == 0 or np.any(~np.isfinite(u)) or np.any(u <= 0):
+            raise InputError("speeds must be a non-empty list of positive numbers [m/s]")
+        if np.any(np.diff(u) <= 0):
+            raise InputError("speeds must increase")
+        t0 = time.perf_counter()
+        its0 = 0
+        if self.q is None or self.q_speed > u[0]:
+            _, x_dry, _, _ = self.dry_state()
+            t0 = time.perf_counter()
+            self.contact.set_window(x_dry)
+            start = min(START_SPEED, float(u[0]))
+            self.q, its0 = solve_at_speed(
+                self.problem, self.contact, start, self.problem.reduce(x_dry)
+            )
+            self.q_speed = start
+        out = {}
+        mark = [time.perf_counter()]
+
+        def record(speed, q, its):
+            now = time.perf_counter()
+            out[speed] = (q.copy(), its, now - mark[0])
+            mark[0] = now
+            if progress is not None:
+                progress(speed, q, its)
+
+        path = speed_continuation(
+            self.problem, self.contact, self.q, self.q_speed, u, progress=record
+        )
+        self.q, self.q_speed = path.states[-1], path.speeds[-1]
+        results = []
+        for i, speed in enumerate(path.speeds):
+            q, its, dt = out[speed]
+            if i == 0:
+                its += its0
+                dt += mark[0] - t0 - sum(v[2] for v in out.values())
+            results.append(self._result(speed, q, its, max(dt, 0.0)))
+        return results
+
+    def _result(self, speed, q, iterations, runtime) -> DiskEHL:
+        self.contact.set_lubricant(speed=-float(speed))
+        x = self.problem.expand(q, 1.0)
+        st = self.contact.film(x, 1.0)
+        r = self.pipe_radius
+        fwall = st.normal_force / r
+        ffriction = -st.friction_force / r
+        pa0 = self.lubricant.asperity(0.0, self.contact.E_star)[0]
+        return DiskEHL(
+            speed=float(speed),
+            fcirc=st.normal_force,
+            fwall=fwall,
+            ffriction=ffriction,
+            mu=ffriction / fwall,
+            h_min=st.h_min,
+            h_central=st.h_central(),
+            fluid_share=st.fluid_force / st.normal_force,
+            contact_length=st.contact_length(float(pa0)),
+            iterations=int(iterations),
+            runtime_s=float(runtime),
+            dofs=self.dofs,
+            z=st.s,
+            h=st.h,
+            p=st.pressure,
+        )
+
+    def state(self):
+        """Full DOF vector of the last converged speed."""
+        if self.q is None:
+            raise InputError("state() needs a solved speed: call run() first")
+        return self.problem.expand(self.q, 1.0)

@@ -1,0 +1,32 @@
+"""The lubricated disk in the pipe: dry limit and speed continuation."""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("gmsh")
+pytest.importorskip("skfem")
+
+from pigfem.core import Hencky, get_disk
+from pigfem.core.errors import InputError
+from pigfem.fem.lubricated.disk import LubricatedDisk
+
+
+@pytest.fixture(scope="module")
+def disk_model():
+    return LubricatedDisk(get_disk("bh-53"), Hencky(12.25e6, 0.45), 3.0, size=0.0075)
+
+
+def test_dry_limit_and_five_decades(disk_model):
+    rs = disk_model.run([1e-4, 1e-2, 1.0, 10.0])
+    dry = disk_model.dry_state()[0]
+    assert rs[0].fwall == pytest.approx(dry.fwall, rel=0.01)
+    assert rs[0].mu == pytest.approx(0.9, abs=1e-4)
+    assert all(np.isfinite(r.mu) and r.fwall > 0 and r.h_min > 0 for r in rs)
+    assert [r.speed for r in rs] == pytest.approx([1e-4, 1e-2, 1.0, 10.0])
+
+
+def test_bad_inputs(disk_model):
+    with pytest.raises(InputError):
+        LubricatedDisk(get_disk("bh-53"), Hencky(12.25e6, 0.45), -1.0)
+    with pytest.raises(InputError):
+        disk_model.run([1.0, 0.1])
