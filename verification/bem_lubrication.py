@@ -146,8 +146,9 @@ def figures(run, outdir):
             ax[0].plot(np.array(s["x"]) * 1e3, s["y"], label=key[5:])
     ax[0].axhline(THESIS_FILM_SIGMA, color="k", ls="--", label="thesis 5.2 sigma")
     ax[0].set_xlabel("axial position x [mm]")
-    ax[0].set_ylabel("film height h / sigma")
-    ax[0].set_yscale("symlog", linthresh=1.0)
+    # a negative gap is asperity overlap: a linear axis with the zero line shows it as such
+    ax[0].axhline(0.0, color="0.5", lw=0.8)
+    ax[0].set_ylabel("film height h / sigma (h < 0: asperity overlap)")
     ax[0].legend(fontsize=7)
     p = run.series["pressures finest"]
     ax[1].plot(np.array(p["x"]) * 1e3, np.array(p["p_fluid"]) / 1e3, label="fluid")

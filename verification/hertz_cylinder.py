@@ -264,6 +264,7 @@ def figures(run, outdir):
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     s = run.series
     fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
@@ -272,6 +273,8 @@ def figures(run, outdir):
             c = s[f"ladder_{k}"]
             ax[0].loglog(c["runtime_s"], c["y"], "o-", label=k)
     ax[0].set(xlabel="run time [s]", ylabel="error vs finest rung [-]", title="mesh ladder")
+    # a run-time span under one decade: minor tick labels of a log axis overprint each other
+    ax[0].xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax[0].legend(fontsize=7)
     for mat in ("linear", "svk", "mooney-rivlin"):
         c = s.get(f"sweep_{mat}")

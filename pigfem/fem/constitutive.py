@@ -277,6 +277,25 @@ class StVenantKirchhoffModel(Model):
         return g, F, np.broadcast_to(_bcast(_II, tail), (3,) * 4 + tail) if tangent else None
 
 
+def _eigh2(a, b, d):
+    """Eigenvalues (ascending) and unit eigenvectors of the symmetric 2 x 2 ``[[a, b], [b, d]]``.
+
+    Closed form, for arrays of matrices (a batched LAPACK call costs more than the Hencky
+    stress it serves): with :math:`m = (a + d)/2`, :math:`\\rho = \\sqrt{((a - d)/2)^2 + b^2}`
+    and :math:`\\theta = \\tfrac12 \\operatorname{atan2}(2b, a - d)`, the eigenvalues are
+    :math:`m \\mp \\rho` with eigenvectors :math:`(-\\sin\\theta, \\cos\\theta)` and
+    :math:`(\\cos\\theta, \\sin\\theta)`; equal eigenvalues (:math:`\\rho = 0`) give the axes.
+    The eigenvalues carry the same absolute error, a few round-offs of :math:`\\|C\\|`, as
+    LAPACK's symmetric solver.
+    """
+    m = 0.5 * (a + d)
+    h = 0.5 * (a - d)
+    rho = np.hypot(h, b)
+    theta = 0.5 * np.arctan2(b, h)
+    cs, sn = np.cos(theta), np.sin(theta)
+    return m - rho, m + rho, np.stack([-sn, cs]), np.stack([cs, sn])
+
+
 def _log_volumetric(F, tangent: bool = True):
     """``g = ln J`` with ``dg/dF = F^-T`` and ``d2g/dF2 = -F^-1_Jk F^-1_Li``."""
     Finv, J = inv3(F)
@@ -329,13 +348,12 @@ class HenckyModel(Model):
         tail = F.shape[2:]
         C = np.einsum("kI...,kJ...->IJ...", F, F)
         # the (r, z) block and the hoop/out-of-plane direction decouple in C
-        C2 = np.moveaxis(C[:2, :2], (0, 1), (-2, -1))
-        c2, v2 = np.linalg.eigh(C2)
-        c = np.concatenate([np.moveaxis(c2, -1, 0), C[2, 2][None]], axis=0)
+        c = np.empty((3, *tail))
+        N = np.zeros((3, 3, *tail))  # N[a, I]
+        c[0], c[1], N[0, :2], N[1, :2] = _eigh2(C[0, 0], C[0, 1], C[1, 1])
+        c[2] = C[2, 2]
         if np.any(c <= 0.0):
             raise _inverted()
-        N = np.zeros((3, 3, *tail))  # N[a, I]
-        N[:2, :2] = np.moveaxis(v2, (-1, -2), (0, 1))
         N[2, 2] = 1.0
         x = np.log(c)
         T = self.mu * (x - x.mean(axis=0))  # principal Kirchhoff-like stress, dev part

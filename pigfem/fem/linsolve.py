@@ -135,7 +135,9 @@ class Factorization:
 
     with the permutation ``P`` (approximate minimum degree) and the elimination tree
     computed at the first matrix of a pattern and reused (Davis, Direct Methods for Sparse
-    Linear Systems, SIAM 2006, Ch. 4 and 7). Otherwise ``K = P_r^T L U P_c^T`` by SuperLU.
+    Linear Systems, SIAM 2006, Ch. 4 and 7), and one step of iterative refinement with the
+    residual ``b - K x`` (Higham, Accuracy and Stability of Numerical Algorithms, 2002,
+    Ch. 12), since the factorization does not pivot. Otherwise ``K = P_r^T L U P_c^T`` by SuperLU.
 
     Examples
     --------
@@ -230,7 +232,12 @@ class Factorization:
             else:
                 self._version = entry.version
         if self._ldl is not None:
-            x = self._ldl.solver.solve(b)
+            solver = self._ldl.solver
+            x = solver.solve(b)
+            # one step of iterative refinement: without pivoting the LDL^T of an
+            # ill-conditioned (nearly incompressible) tangent loses digits a partially
+            # pivoted LU keeps; a residual and one more back-substitution win them back
+            x += solver.solve(b - self.K @ x)
             rb = float(np.linalg.norm(b))
             if np.all(np.isfinite(x)) and np.linalg.norm(self.K @ x - b) <= SOLVE_RTOL * rb:
                 return x

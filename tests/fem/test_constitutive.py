@@ -141,3 +141,22 @@ def test_bad_input_and_inverted_elements():
     for m in MODELS[2:]:
         with pytest.raises(ConvergenceError, match="inverted"):
             m.stress(F)
+
+
+def test_closed_form_2x2_eigen_decomposition_matches_lapack():
+    from pigfem.fem.constitutive import _eigh2
+
+    rng = np.random.default_rng(3)
+    M = rng.normal(size=(500, 2, 2))
+    M = M @ np.swapaxes(M, -1, -2) + 1e-3 * np.eye(2)
+    M[:5] = 2.0 * np.eye(2)  # equal eigenvalues: the axes
+    M[5:10] = np.diag([1e-3, 1e3])  # far apart
+    lo, hi, v_lo, v_hi = _eigh2(M[:, 0, 0], M[:, 0, 1], M[:, 1, 1])
+    w = np.linalg.eigvalsh(M)
+    scale = np.abs(w).max(axis=1)
+    assert np.all(np.abs(lo - w[:, 0]) <= ROUND_OFF * scale)
+    assert np.all(np.abs(hi - w[:, 1]) <= ROUND_OFF * scale)
+    for val, vec in ((lo, v_lo), (hi, v_hi)):
+        res = np.einsum("pij,jp->ip", M, vec) - val * vec
+        assert np.all(np.abs(res) <= ROUND_OFF * scale)
+        assert np.allclose(np.linalg.norm(vec, axis=0), 1.0, rtol=0, atol=ROUND_OFF)
