@@ -18,8 +18,10 @@ carries 2e-4 of the wall force at 1 m/s and 2 % at 100 m/s: mu stays at mu_dry (
 and rises with the viscous shear at high speed. The Winkler-EHL footprint (the wall force
 model's arc angle against a 1 mm land) builds a full film and gives mu = 0.11 at 1 m/s:
 the two models differ in the contact geometry (a sharp corner against a wedge footprint
-with a flat land), not in the film physics. A chamfered FE rim, where they should meet,
-needs the disk base model to accept a chamfer (its rim probes sit on the cut corner).
+with a flat land), not in the film physics. A chamfered FE rim (``get_disk(...,
+chamfer=c)``, a worn land parallel to the wall) lets the film in: with a 2 mm chamfer on
+the coarse mesh the film carries several percent of the wall force at 10 m/s and mu falls
+below mu_dry, the way towards the Winkler footprint.
 """
 
 from __future__ import annotations

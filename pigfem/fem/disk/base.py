@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pigfem.core.axisym import R
+from pigfem.core.axisym import R, Z
 from pigfem.core.errors import ConvergenceError, InputError
 from pigfem.core.sealing_disk import SealingDisk
 
@@ -110,8 +110,15 @@ class DiskFEM:
         )
         self._split = self.problem.ubasis.split_indices()
         self._scalar = self.problem.ubasis.with_element(_scalar_element())
-        rs, t = disk.rs, disk.t
-        self._probe = self._scalar.probes(np.array([[rs, rs, rs], [-0.5 * t, 0.0, 0.5 * t]]))
+        rs = disk.rs
+        # the rim face ends at the corners, or where a chamfer cuts the front corner off
+        rim_nodes = mesh.facets[:, mesh.boundaries["rim"]].ravel()
+        z_rim = mesh.p[Z, rim_nodes]
+        z_lo, z_hi = float(z_rim.min()), float(z_rim.max())
+        self._rim_span = z_hi - z_lo
+        self._probe = self._scalar.probes(
+            np.array([[rs, rs, rs], [z_lo, 0.5 * (z_lo + z_hi), z_hi]])
+        )
         self._doflocs_r = self._scalar.doflocs[R]
 
     def _targets(self, oversizes_pct):
@@ -150,7 +157,7 @@ class DiskFEM:
         return {
             "rim_dr": -float(ur[1]),
             "rim_dz": float(uz[1]),
-            "rim_rotation": float(np.arctan2(ur[2] - ur[0], d.t + uz[2] - uz[0])),
+            "rim_rotation": float(np.arctan2(ur[2] - ur[0], self._rim_span + uz[2] - uz[0])),
             "oversize_outermost_pct": 100.0 * (d.rs - r_max) / r_max,
             "oversize_load_point_pct": 100.0 * (d.rs - r_load) / r_load,
             "outermost_radius": r_max,

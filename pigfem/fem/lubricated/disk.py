@@ -147,10 +147,9 @@ class LubricatedDisk(DiskFEM):
         try:
             self._build(disk, material, size, refine, formulation)
         except ValueError as exc:
-            # the disk base probes the rim corners (rs, +-t/2), which a chamfer cuts away
+            # a rim probe outside the mesh: a geometry the disk base cannot follow
             raise GeometryError(
-                f"the FE disk models need the rim corners (rs, +-t/2) in the mesh: {exc} "
-                f"(chamfer {disk.chamfer:g} m)"
+                f"the FE disk model cannot probe this rim: {exc} (chamfer {disk.chamfer:g} m)"
             ) from exc
         self.pipe_radius = float(disk.pipe_radius(self.oversize_pct))
         self.lubricant = Lubricant(

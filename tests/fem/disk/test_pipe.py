@@ -78,3 +78,14 @@ def test_bad_input(sweep53):
     for bad in ([], [3.0, 1.0], [0.0], [float("inf")]):
         with pytest.raises(InputError):
             m.sweep(bad)
+
+
+def test_chamfered_disk_probes_the_ends_of_its_rim_face():
+    # the chamfer cuts the front corner off: the rim probes sit where the rim face ends
+    d = get_disk("bh-53", chamfer=0.002)
+    m = PipeContactModel(d, MATERIAL, PipeContact(0.3), size=d.t / 2)
+    sw = m.sweep([1.0])
+    along = 0.002 * math.cos(math.pi / 4)
+    assert math.isclose(m._rim_span, d.t - along, rel_tol=0, abs_tol=1e-12)
+    p = sw.points[-1]
+    assert p.fcirc > 0 and 0 < p.rim_rotation < 1.0
