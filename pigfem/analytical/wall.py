@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pigfem.core.errors import ConvergenceError, GeometryError, InputError
+from pigfem.core.errors import ConvergenceError, GeometryError, InputError, NotCompressiveError
+from pigfem.core.inputs import check_mu
 from pigfem.core.sealing_disk import SealingDisk
 
 __all__ = [
@@ -282,9 +283,11 @@ def wall_force(
     nu : float
         Poisson's ratio [-], in (-1, 0.5).
     mu : float
-        Coulomb friction coefficient at the wall [-], >= 0.
+        Coulomb friction coefficient at the wall [-], in
+        ``[0, MU_MAX]`` (:data:`pigfem.core.inputs.MU_MAX`).
     dp : float, optional
-        Pressure drop over the disk [Pa] (ignored when ``moving``).
+        Pressure drop over the disk [Pa] (ignored when ``moving``); a negative one bends
+        the disk away from the wall.
     moving : bool, optional
         Moving pig: the pressure drop drives the friction, ``dp = 2 mu Fwall / r``
         (Eq. 3.17), solved together with the balance (Eq. 3.18).
@@ -294,6 +297,13 @@ def wall_force(
     Returns
     -------
     WallForce
+        Every force is finite and > 0 (a compressive wall force).
+
+    Raises
+    ------
+    NotCompressiveError
+        When the inputs (a negative ``dp`` large enough) give ``fwall <= 0``: the disk would
+        have to pull on the wall, which the model (a contact) cannot describe.
 
     Notes
     -----
@@ -332,8 +342,7 @@ def wall_force(
             raise InputError(f"{name} must be finite and > 0, got {v}")
     if not -1.0 < nu < 0.5:
         raise InputError(f"nu must lie in (-1, 0.5), got {nu}")
-    if not np.isfinite(mu) or mu < 0:
-        raise InputError(f"mu must be finite and >= 0, got {mu}")
+    mu = check_mu(mu)
     if np.any(~np.isfinite(np.asarray(dp, dtype=float))):
         raise InputError("dp must be finite")
     e_fit = correction * E
@@ -358,6 +367,13 @@ def wall_force(
         fw = (internal + dp_used * m["Kdp"]) / arm
     if np.any(~np.isfinite(fw)):
         raise ConvergenceError("wall force model produced a non-finite value")
+    if np.any(fw <= 0):
+        i = int(np.argmin(fw))
+        raise NotCompressiveError(
+            f"the wall force is not compressive (fwall = {fw[i]:.4g} N/m at "
+            f"{np.ravel(d)[min(i, d.size - 1)]:g} % oversize): the pressure drop dp = "
+            f"{np.ravel(dp_used)[i]:g} Pa bends the disk away from the wall"
+        )
     ff = mu * fw
     out = {
         "oversize_pct": d,

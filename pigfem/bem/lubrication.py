@@ -214,6 +214,14 @@ def _grading_for(length: float, n_el: int, first: float) -> float:
     return q ** (n_el - 1)
 
 
+#: fewest boundary nodes of the disk section: with fewer, the side edges get too few
+#: elements for the graded spacing to match the land's first element (no grading exists)
+MIN_NODES = 24
+#: most boundary nodes: the dense BEM system then takes about 1 GB and a minute; beyond it
+#: the graded spacing underflows
+MAX_NODES = 2000
+
+
 def disk_section_mesh(inp: LubricationInput, nodes: int, land_grading: float = 1.0):
     """Boundary mesh of the disk cross-section, refined on the rim face.
 
@@ -221,7 +229,8 @@ def disk_section_mesh(inp: LubricationInput, nodes: int, land_grading: float = 1
     ----------
     inp : LubricationInput
     nodes : int
-        Total boundary nodes (>= 20); about 55 % go to the rim face.
+        Total boundary nodes, in [:data:`MIN_NODES`, :data:`MAX_NODES`]; about 55 % go to
+        the rim face.
     land_grading : float
         Ratio of the largest to the smallest element on the flat land, the smallest at the
         trailing corner ``x = 0`` (1: uniform; 100: elements of size ratio 1:100 along the
@@ -232,8 +241,10 @@ def disk_section_mesh(inp: LubricationInput, nodes: int, land_grading: float = 1
     BoundaryMesh
     """
     nodes = int(nodes)
-    if nodes < 20:
-        raise InputError(f"the disk section needs at least 20 boundary nodes, got {nodes}")
+    if not MIN_NODES <= nodes <= MAX_NODES:
+        raise InputError(
+            f"the disk section takes {MIN_NODES} to {MAX_NODES} boundary nodes, got {nodes}"
+        )
     t, tw, a = inp.t, inp.tw, inp.alpha
     y3 = inp.rs - tw * np.sin(a)
     verts = np.array(

@@ -152,6 +152,7 @@ def _fem_peer():
     return bench()
 
 
+#: the benches of ``pigfem bench`` by name, each returning its rows
 BENCHES: dict[str, Callable[[], dict]] = {
     "analytical": bench_analytical,
     "disk": bench_disk,

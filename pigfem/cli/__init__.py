@@ -14,7 +14,18 @@ import sys
 import warnings
 from collections.abc import Callable, Sequence
 
-from pigfem.cli import analytical, bem, ehl, fem, flow, sweep, verify
+from pigfem.cli import (
+    analytical,
+    bem,
+    buckling,
+    ehl,
+    fe_ehl,
+    fem,
+    flow,
+    studies,
+    sweep,
+    verify,
+)
 from pigfem.cli.common import _Parser
 from pigfem.core.errors import InputError, PigfemError
 
@@ -27,23 +38,26 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
     print(f"pigfem: {kind}: {message}", file=sys.stderr)
 
 
+#: the subcommands in the order ``--help`` lists them: models, studies, reports, tools
 _REGISTRY: list[Callable] = [
-    verify.add_verify,
     analytical.add_wall_force,
     analytical.add_shore,
-    fem.add_mesh,
-    flow.add_pig,
-    flow.add_bypass,
+    fem.add_disk,
+    fem.add_hertz,
     ehl.add_ehl,
     ehl.add_stribeck,
-    sweep.add_sweep,
-    verify.add_report,
+    fe_ehl.add_fe_ehl,
     bem.add_bem,
-    fem.add_disk,
-    fem.add_correction,
+    buckling.add_buckling,
+    flow.add_pig,
+    flow.add_bypass,
+    studies.add_correction,
+    sweep.add_sweep,
+    verify.add_verify,
+    verify.add_report,
     verify.add_render,
+    fem.add_mesh,
     verify.add_bench,
-    fem.add_hertz,
 ]
 
 
@@ -66,13 +80,36 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the exit code (0 ok, 1 failed verification, 2 bad input)."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    # numerical RuntimeWarnings (overflow, invalid value) are held back: after a named
+    # error only its one line is shown; after success each distinct one is shown once
+    held: list[tuple] = []
+
+    def show(message, category, *rest, **kw) -> None:
+        if issubclass(category, RuntimeWarning):
+            if (str(message), category) not in held:
+                held.append((str(message), category))
+        else:
+            _one_line_warning(message, category, *rest, **kw)
+
     try:
         with warnings.catch_warnings():
-            warnings.showwarning = _one_line_warning
-            return int(args.func(args) or 0)
+            warnings.showwarning = show
+            code = int(args.func(args) or 0)
+        for message, category in held:
+            _one_line_warning(message, category, "", 0)
+        return code
     except PigfemError as exc:
         kind = "input error" if isinstance(exc, InputError) else type(exc).__name__
-        print(f"pigfem: {kind}: {exc}", file=sys.stderr)
+        print(f"pigfem: {kind}: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    except (OverflowError, FloatingPointError, MemoryError) as exc:
+        # the last guard of a model that does not yet bound an input: still one line
+        what = " ".join(str(exc).split()) or "out of memory"
+        print(
+            f"pigfem: input error: an input is too large for the model ({type(exc).__name__}: "
+            f"{what})",
+            file=sys.stderr,
+        )
         return 2
     except KeyboardInterrupt:
         print("pigfem: interrupted", file=sys.stderr)

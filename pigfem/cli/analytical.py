@@ -2,7 +2,22 @@
 
 from __future__ import annotations
 
-from pigfem.cli.common import add_disk_flags, disk_from_args, emit, format_table, young_from_args
+from pigfem.cli.common import (
+    MAX_PRESSURE,
+    OVERSIZE_DEFINITIONS,
+    add_correction_flag,
+    add_disk_flags,
+    analytical_young,
+    assumed,
+    assumed_line,
+    disk_from_args,
+    emit,
+    finite,
+    format_table,
+    mu_value,
+    positive,
+)
+from pigfem.core.inputs import MAX_MODULUS
 
 __all__ = ["add_shore", "add_wall_force", "run_shore", "run_wall_force"]
 
@@ -11,19 +26,31 @@ def add_wall_force(sub) -> None:
     p = sub.add_parser("wall-force", help="analytical wall force model (thesis Ch. 3.1)")
     add_disk_flags(p)
     p.add_argument(
-        "--oversize", type=float, nargs="+", required=True, metavar="PCT", help="oversize [%%]"
+        "--oversize",
+        type=finite("--oversize"),
+        nargs="+",
+        required=True,
+        metavar="PCT",
+        help="oversize [%%]",
     )
-    p.add_argument("--mu", type=float, required=True, help="friction coefficient [-]")
+    p.add_argument("--mu", type=mu_value(), required=True, help="friction coefficient [-]")
     p.add_argument(
         "--E",
-        type=float,
+        type=positive("--E", MAX_MODULUS),
         default=None,
         help="Young's modulus [Pa] (default: the disk's E_fit with --disk)",
     )
-    p.add_argument("--nu", type=float, default=0.45, help="Poisson's ratio [-]")
-    p.add_argument("--dp", type=float, default=0.0, help="pressure drop over the disk [Pa]")
+    p.add_argument(
+        "--nu", type=finite("--nu", -1.0, 0.5), default=0.45, help="Poisson's ratio [-]"
+    )
+    p.add_argument(
+        "--dp",
+        type=finite("--dp", -MAX_PRESSURE, MAX_PRESSURE),
+        default=0.0,
+        help="pressure drop over the disk [Pa]",
+    )
     p.add_argument("--moving", action="store_true", help="moving pig: dp = 2 mu Fwall / r")
-    p.add_argument("--correction", type=float, default=1.0, help="correction factor Cor [-]")
+    add_correction_flag(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_wall_force)
 
@@ -32,7 +59,7 @@ def run_wall_force(args) -> int:
     from pigfem.analytical.wall import wall_force
 
     disk = disk_from_args(args)
-    E = young_from_args(args, "analytical")
+    E, cor, used = analytical_young(args, disk)
     res = wall_force(
         disk,
         args.oversize,
@@ -41,9 +68,21 @@ def run_wall_force(args) -> int:
         mu=args.mu,
         dp=args.dp,
         moving=args.moving,
-        correction=args.correction,
+        correction=cor,
     )
     rows = res.rows()
+    inputs = assumed(
+        disk,
+        args.disk,
+        material="linear elastic (analytical model, thesis Ch. 3.1)",
+        E=res.E,
+        E_source=used.pop("E_source"),
+        nu=res.nu,
+        mu=res.mu,
+        load=f"wall force at the rim, dp {args.dp:g} Pa" + (", moving" if args.moving else ""),
+        oversize_definition=OVERSIZE_DEFINITIONS["analytical"],
+        correction=used,
+    )
     payload = {
         "disk": {
             "rs": disk.rs,
@@ -55,6 +94,7 @@ def run_wall_force(args) -> int:
         "E": res.E,
         "nu": res.nu,
         "mu": res.mu,
+        "inputs": inputs,
         "results": rows,
     }
 
@@ -79,7 +119,9 @@ def run_wall_force(args) -> int:
             "faxial",
             "beta_beyond_half_pi",
         ]
-        text = format_table(head, [[row[k] for k in keys] for row in rows])
+        text = (
+            assumed_line(inputs) + "\n" + format_table(head, [[r[k] for k in keys] for r in rows])
+        )
         if any(row["beta_beyond_half_pi"] for row in rows):
             text += "\nnote: beta > pi/2 lies outside the thesis's stated validity (0, pi/2]"
         return text
@@ -90,7 +132,7 @@ def run_wall_force(args) -> int:
 
 def add_shore(sub) -> None:
     p = sub.add_parser("shore", help="Shore A hardness -> Young's modulus (thesis App. B)")
-    p.add_argument("shore", type=float, nargs="+", help="Shore A hardness values")
+    p.add_argument("shore", type=finite("shore"), nargs="+", help="Shore A hardness")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_shore)
 

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
-from pigfem.cli.common import _Parser, emit, format_table
+from pigfem.cli.common import _Parser, emit, format_table, whole
+from pigfem.core.errors import InputError
+
+#: most boundary nodes of the BEM cantilever: its dense system of 2N unknowns then takes
+#: about 300 MB and under a minute; more buys no accuracy at the round-off floor
+MAX_BEAM_NODES = 3000
 
 __all__ = ["add_bem", "run_bem_beam", "run_bem_lubrication"]
 
@@ -11,7 +16,12 @@ def add_bem(sub) -> None:
     p = sub.add_parser("bem", help="2D boundary element method (thesis Ch. 6-7)")
     bem = p.add_subparsers(dest="bem_command", required=True, parser_class=_Parser)
     b = bem.add_parser("beam", help="BEM cantilever of Table 6.1: tip deflection and its error")
-    b.add_argument("--nodes", type=int, default=386, help="boundary nodes (>= 12)")
+    b.add_argument(
+        "--nodes",
+        type=int,
+        default=386,
+        help=f"boundary nodes (12 to {MAX_BEAM_NODES})",
+    )
     b.add_argument(
         "--reference",
         choices=("exact", "bernoulli"),
@@ -21,7 +31,9 @@ def add_bem(sub) -> None:
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=run_bem_beam)
     lub = bem.add_parser("lubrication", help="BEM lubrication model of Table 7.1")
-    lub.add_argument("--nodes", type=int, default=137, help="boundary nodes (>= 20)")
+    lub.add_argument(
+        "--nodes", type=_lubrication_nodes, default=137, help="boundary nodes (default 137)"
+    )
     lub.add_argument(
         "--law",
         choices=("thesis", "coulomb"),
@@ -32,9 +44,19 @@ def add_bem(sub) -> None:
     lub.set_defaults(func=run_bem_lubrication)
 
 
+def _lubrication_nodes(text: str) -> int:
+    """argparse type: the node range of the BEM lubrication model (its limits, read lazily
+    so that building the parser loads no solver)."""
+    from pigfem.bem.lubrication import MAX_NODES, MIN_NODES
+
+    return whole("--nodes", MIN_NODES, MAX_NODES)(text)
+
+
 def run_bem_beam(args) -> int:
     from pigfem.bem.beam import solve_cantilever
 
+    if not 12 <= args.nodes <= MAX_BEAM_NODES:
+        raise InputError(f"--nodes must lie in [12, {MAX_BEAM_NODES}], got {args.nodes}")
     bcs = "exact" if args.reference == "exact" else "thesis"
     r = solve_cantilever(args.nodes, bcs)
     payload = {

@@ -4,8 +4,39 @@ from __future__ import annotations
 
 import argparse
 
-from pigfem.cli.common import emit, format_table, positive, young_from_args
+from pigfem.cli.common import (
+    MAX_PRESSURE,
+    MAX_SPEED,
+    assumed,
+    assumed_line,
+    check_output,
+    emit,
+    finite,
+    format_table,
+    mu_value,
+    positive,
+    whole,
+    young_from_args,
+)
 from pigfem.core.errors import InputError
+from pigfem.core.inputs import MAX_MODULUS
+
+#: the largest wall force the EHL flags take [N/m]: 1 MN per metre of circumference, over
+#: 2000 times thesis Table 5.1's 410 N/m and beyond any elastomer sealing disk
+MAX_FWALL = 1.0e6
+#: footprint nodes: from a resolved film (the Reynolds solve needs a few dozen) to a mesh
+#: whose banded solves still take seconds
+NODES = (20, 20_000)
+#: largest Greenwood-Williamson number Ks accepted [-]: real surfaces lie near 0.03-0.05
+#: (Greenwood and Williamson, Proc. R. Soc. A 295, 1966); thesis Table 5.1 has 0.0115
+MAX_KS = 1.0
+#: roughest wall accepted [m]: a wall whose roughness sigma is above 1 mm is no sealing
+#: surface (thesis Table 5.1: 6.7 um)
+MAX_ROUGHNESS = 1e-3
+#: most viscous lubricant accepted [Pa s]: above heavy bitumen (about 1e5)
+MAX_VISCOSITY = 1e6
+#: speeds of a Stribeck curve at most (each is one EHL solve)
+MAX_POINTS = 2000
 
 __all__ = ["add_ehl", "add_stribeck", "run_ehl", "run_stribeck"]
 
@@ -14,7 +45,9 @@ def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
     """Model inputs of the Winkler-EHL model (defaults: thesis Table 5.1)."""
     g = p.add_argument_group("EHL inputs (defaults: thesis Table 5.1)")
     src = g.add_mutually_exclusive_group()
-    src.add_argument("--fwall", type=positive("--fwall"), help="wall force [N/m] (410)")
+    src.add_argument(
+        "--fwall", type=_wall_force, help=f"wall force [N/m] (410; at most {MAX_FWALL:g})"
+    )
     src.add_argument(
         "--from-wall-force",
         metavar="DISK",
@@ -31,31 +64,60 @@ def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
     )
     g.add_argument(
         "--wall-mu",
-        type=float,
+        type=mu_value("--wall-mu"),
         default=None,
         help="friction coefficient of the wall force model (default: --mu-dry)",
     )
     g.add_argument(
         "--chamfer",
-        type=float,
+        type=finite("--chamfer", 0.0, 1.0),
         default=None,
         help="chamfer length [m] (0.005; the disk's with --from-wall-force)",
     )
     g.add_argument(
         "--E",
-        type=positive("--E"),
+        type=positive("--E", MAX_MODULUS),
         default=None,
         help="Young's modulus [Pa] (default 12.25 MPa, the thesis's disk material)",
     )
-    g.add_argument("--nu", type=float, default=0.45, help="Poisson's ratio [-]")
-    g.add_argument("--ks", type=positive("--ks"), default=0.0115, help="GW number Ks [-]")
     g.add_argument(
-        "--sigma", type=positive("--sigma"), default=6.7e-6, help="wall roughness sigma [m]"
+        "--nu", type=finite("--nu", -1.0, 0.5), default=0.45, help="Poisson's ratio [-]"
     )
-    g.add_argument("--mu-dry", type=float, default=0.9, help="dry friction coefficient [-]")
-    g.add_argument("--eta", type=positive("--eta"), default=1e-3, help="viscosity [Pa s]")
-    g.add_argument("--dp", type=float, default=0.0, help="pressure drop over the gap [Pa]")
-    g.add_argument("--nodes", type=int, default=400, help="mesh nodes on the footprint")
+    g.add_argument("--ks", type=positive("--ks", MAX_KS), default=0.0115, help="GW number Ks [-]")
+    g.add_argument(
+        "--sigma",
+        type=positive("--sigma", MAX_ROUGHNESS),
+        default=6.7e-6,
+        help="wall roughness sigma [m]",
+    )
+    g.add_argument(
+        "--mu-dry", type=mu_value("--mu-dry"), default=0.9, help="dry friction coefficient [-]"
+    )
+    g.add_argument(
+        "--eta", type=positive("--eta", MAX_VISCOSITY), default=1e-3, help="viscosity [Pa s]"
+    )
+    g.add_argument(
+        "--dp",
+        type=finite("--dp", -MAX_PRESSURE, MAX_PRESSURE),
+        default=0.0,
+        help="pressure drop over the gap [Pa]",
+    )
+    g.add_argument(
+        "--nodes",
+        type=whole("--nodes", *NODES),
+        default=400,
+        help=f"mesh nodes on the footprint ({NODES[0]} to {NODES[1]})",
+    )
+
+
+def _wall_force(text: str) -> float:
+    """argparse type: a wall force in (0, MAX_FWALL] N/m."""
+    v = positive("--fwall")(text)
+    if v > MAX_FWALL:
+        raise argparse.ArgumentTypeError(
+            f"--fwall (the wall force) must be at most {MAX_FWALL:g} N/m, got {text}"
+        )
+    return v
 
 
 def _ehl_params(args):
@@ -91,7 +153,12 @@ def _ehl_params(args):
 
 def add_ehl(sub) -> None:
     p = sub.add_parser("ehl", help="Winkler-EHL lubrication at one pig speed (thesis Ch. 5)")
-    p.add_argument("--speed", type=float, required=True, help="pig speed u >= 0 [m/s]")
+    p.add_argument(
+        "--speed",
+        type=finite("--speed"),
+        required=True,
+        help="pig speed u >= 0 [m/s]",
+    )
     _add_ehl_flags(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_ehl)
@@ -100,6 +167,10 @@ def add_ehl(sub) -> None:
 def run_ehl(args) -> int:
     from pigfem.lubrication import solve_ehl
 
+    if not 0.0 <= args.speed <= MAX_SPEED:
+        raise InputError(
+            f"--speed (the pig speed) must lie in [0, {MAX_SPEED:g}] m/s, got {args.speed:g}"
+        )
     params = _ehl_params(args)
     sol = solve_ehl(params, args.speed, n_nodes=args.nodes)
     g = sol.geometry
@@ -113,6 +184,7 @@ def run_ehl(args) -> int:
         "a_plus": g.a_plus,
         "a": g.a,
     }
+    payload["inputs"] = _ehl_inputs(args, params)
 
     def table() -> str:
         keys = [
@@ -130,17 +202,55 @@ def run_ehl(args) -> int:
             "residual",
             "runtime_s",
         ]
-        return format_table(["quantity", "value"], [[k, payload[k]] for k in keys])
+        return (
+            assumed_line(payload["inputs"])
+            + "\n"
+            + format_table(["quantity", "value"], [[k, payload[k]] for k in keys])
+        )
 
     emit(args, payload, table)
     return 0
 
 
+def _ehl_inputs(args, params) -> dict:
+    """What ``pigfem ehl`` assumed (``inputs``), defaults included."""
+    from pigfem.core.constants import E_THESIS
+
+    if args.from_wall_force:
+        load = (
+            f"fwall {params.fwall:.4g} N/m and beta {params.beta:.4g} rad from the wall force "
+            f"model of {args.from_wall_force} at {args.oversize:g} % oversize"
+        )
+    else:
+        load = f"fwall {params.fwall:.4g} N/m, beta {params.beta:.4g} rad (thesis Table 5.1)"
+    return assumed(
+        material=f"Winkler layer with Greenwood-Williamson asperities, Ks {params.Ks:g}",
+        E=float(params.E),
+        E_source="thesis material modulus (default)" if params.E == E_THESIS else "given",
+        nu=float(params.nu),
+        mu=float(params.mu_dry),
+        load=load,
+        chamfer=float(params.chamfer),
+        sigma=float(params.sigma),
+        eta=float(params.eta),
+        mesh=f"{args.nodes} nodes on the footprint",
+    )
+
+
 def add_stribeck(sub) -> None:
     p = sub.add_parser("stribeck", help="Winkler-EHL Stribeck curve (thesis Fig. 5.7)")
-    p.add_argument("--speed-min", type=positive("--speed-min"), default=1e-3, help="[m/s]")
-    p.add_argument("--speed-max", type=positive("--speed-max"), default=1e2, help="[m/s]")
-    p.add_argument("--points", type=int, default=50, help="speeds, log-spaced")
+    p.add_argument(
+        "--speed-min", type=positive("--speed-min", MAX_SPEED), default=1e-3, help="[m/s]"
+    )
+    p.add_argument(
+        "--speed-max", type=positive("--speed-max", MAX_SPEED), default=1e2, help="[m/s]"
+    )
+    p.add_argument(
+        "--points",
+        type=whole("--points", 2, MAX_POINTS),
+        default=50,
+        help=f"speeds, log-spaced (2 to {MAX_POINTS})",
+    )
     _add_ehl_flags(p)
     p.add_argument("--plot", metavar="FILE.png", default=None, help="log-log plot of mu")
     p.add_argument("--json", action="store_true")
@@ -154,6 +264,8 @@ def run_stribeck(args) -> int:
 
     if args.points < 2 or not args.speed_max > args.speed_min:
         raise InputError("need --points >= 2 and --speed-max > --speed-min")
+    if args.plot:
+        check_output(args.plot, "--plot", (".png", ".pdf", ".svg"))
     params = _ehl_params(args)
     speeds = np.geomspace(args.speed_min, args.speed_max, args.points)
     curve = stribeck(params, speeds, n_nodes=args.nodes)

@@ -1,27 +1,43 @@
-"""``pigfem mesh``, ``disk``, ``correction`` and ``hertz``: the finite element models."""
+"""``pigfem mesh``, ``disk`` and ``hertz``: the finite element models."""
 
 from __future__ import annotations
 
 import sys
 
 from pigfem.cli.common import (
+    OVERSIZE_DEFINITIONS,
     _Parser,
     add_disk_flags,
     add_material_flags,
+    assumed,
+    assumed_line,
+    check_folder,
+    check_output,
     disk_from_args,
     emit,
+    finite,
     format_table,
+    length,
+    mu_value,
     positive,
+    whole,
     young_from_args,
 )
 from pigfem.core.errors import InputError
+from pigfem.core.inputs import MAX_MODULUS
+
+#: default largest disk mesh [unknowns]: 64k unknowns take about a minute per oversize
+#: target on two cores (bh-53 at 0.0005 m, measured)
+MAX_DOFS = 50_000
+#: the P2 disk mesh's unknowns per cross-section area over size squared, and its constant
+#: part from the refined corners (fitted on bh-53 at sizes 0.004, 0.002 and 0.0005 m)
+DOFS_PER_AREA = 10.0
+DOFS_BASE = 1000.0
 
 __all__ = [
-    "add_correction",
     "add_disk",
     "add_hertz",
     "add_mesh",
-    "run_correction",
     "run_disk",
     "run_hertz",
     "run_mesh",
@@ -35,14 +51,14 @@ def add_mesh(sub) -> None:
     def common(q, refine: int | None) -> None:
         q.add_argument(
             "--size",
-            type=positive("--size"),
+            type=length("--size"),
             default=None,
             help="element size away from refined features [m]",
         )
         if refine is not None:
             q.add_argument(
                 "--refine",
-                type=int,
+                type=whole("--refine", 0, 8),
                 default=refine,
                 help=f"halvings of the size at refined features (default {refine})",
             )
@@ -62,11 +78,11 @@ def add_mesh(sub) -> None:
     add_disk_flags(d)
     common(d, 2)
     r = geo.add_parser("rectangle", help="L x h rectangle (cantilever, Lame section)")
-    r.add_argument("--length", type=positive("--length"), required=True, help="L [m]")
-    r.add_argument("--height", type=positive("--height"), required=True, help="h [m]")
+    r.add_argument("--length", type=length("--length"), required=True, help="L [m]")
+    r.add_argument("--height", type=length("--height"), required=True, help="h [m]")
     r.add_argument(
         "--origin",
-        type=float,
+        type=finite("--origin", -100.0, 100.0),
         nargs=2,
         default=(0.0, 0.0),
         metavar=("R", "Z"),
@@ -74,10 +90,10 @@ def add_mesh(sub) -> None:
     )
     common(r, None)
     c = geo.add_parser("half-cylinder", help="half cylinder with a refined contact arc (Hertz)")
-    c.add_argument("--radius", type=positive("--radius"), required=True, help="R [m]")
+    c.add_argument("--radius", type=length("--radius"), required=True, help="R [m]")
     c.add_argument(
         "--contact-width",
-        type=positive("--contact-width"),
+        type=length("--contact-width"),
         default=None,
         help="half-width of the refined arc [m] (default R/4)",
     )
@@ -88,6 +104,15 @@ def add_mesh(sub) -> None:
 def run_mesh(args) -> int:
     from pigfem.mesh import geometry as mesh
 
+    # output paths first: a bad one must not cost a mesh
+    if args.out:
+        import meshio
+
+        common = (".msh", ".vtu", ".vtk", ".xdmf")
+        others = sorted(set(meshio.extension_to_filetypes) - set(common))
+        check_output(args.out, "--out", (*common, *others))
+    if args.cache_dir and not args.no_cache:
+        check_folder(args.cache_dir, "--cache-dir")
     opts = {"element": args.element, "cache_dir": args.cache_dir, "use_cache": not args.no_cache}
     if args.geometry == "disk":
         if args.disk is None and args.rs is None:
@@ -144,17 +169,25 @@ def add_disk(sub) -> None:
         metavar="PCT",
         help="increasing oversizes [%%]",
     )
-    p.add_argument("--mu", type=float, default=0.3, help="friction coefficient [-]")
+    p.add_argument("--mu", type=mu_value(), default=0.3, help="friction coefficient [-]")
     add_material_flags(p)
-    p.add_argument("--C10", type=float, help="Mooney-Rivlin C10 [Pa] (with --C01)")
-    p.add_argument("--C01", type=float, help="Mooney-Rivlin C01 [Pa]")
+    p.add_argument(
+        "--C10",
+        type=finite("--C10", -MAX_MODULUS, MAX_MODULUS),
+        help="Mooney-Rivlin C10 [Pa] (with --C01)",
+    )
+    p.add_argument(
+        "--C01", type=finite("--C01", -MAX_MODULUS, MAX_MODULUS), help="Mooney-Rivlin C01 [Pa]"
+    )
     p.add_argument(
         "--E",
-        type=positive("--E"),
+        type=positive("--E", MAX_MODULUS),
         default=None,
         help="Young's modulus [Pa] (default 12.25 MPa, the thesis's disk material)",
     )
-    p.add_argument("--nu", type=float, default=0.45, help="Poisson's ratio [-]")
+    p.add_argument(
+        "--nu", type=finite("--nu", -1.0, 0.5), default=0.45, help="Poisson's ratio [-]"
+    )
     p.add_argument(
         "--load",
         choices=("tip", "contact"),
@@ -167,9 +200,22 @@ def add_disk(sub) -> None:
         default="outermost",
         help="where the oversize is measured",
     )
-    p.add_argument("--size", type=positive("--size"), default=None, help="element size [m]")
+    p.add_argument(
+        "--size", type=length("--size"), default=None, help="element size [m] (default: t/3)"
+    )
+    p.add_argument(
+        "--max-dofs",
+        type=whole("--max-dofs", 100, 10_000_000),
+        default=MAX_DOFS,
+        metavar="N",
+        help=f"refuse meshes with more unknowns (default {MAX_DOFS}, about a minute per "
+        "oversize on two cores)",
+    )
     p.add_argument("--out", default=None, help="write the deformed states (.vtu via meshio)")
     p.add_argument("--verbose", action="store_true", help="print Newton residual norms")
+    p.add_argument(
+        "--no-progress", action="store_true", help="no line per converged oversize on stderr"
+    )
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_disk)
 
@@ -186,6 +232,27 @@ def _disk_material(args):
     return material_from(args.material, E, args.nu, C10=args.C10, C01=args.C01)
 
 
+def _check_dofs(dofs: float, args, about: str) -> None:
+    if dofs > args.max_dofs:
+        raise InputError(
+            f"the mesh of --size {args.size or 'default'} m has {about}{dofs:.0f} unknowns, more "
+            f"than --max-dofs {args.max_dofs}; give a larger --size, or a larger --max-dofs "
+            "to insist (the solve time grows faster than the unknowns)"
+        )
+
+
+def check_oversizes(oversizes, disks) -> None:
+    """InputError unless the oversizes increase strictly and put each disk's pipe wall
+    outside its spacer (checked before any mesh is built)."""
+    from itertools import pairwise
+
+    if any(b <= a for a, b in pairwise(oversizes)):
+        shown = " ".join(f"{v:g}" for v in oversizes)
+        raise InputError(f"--oversize values must increase strictly, got {shown}")
+    for d in disks:
+        d.pipe_radius(oversizes)
+
+
 def run_disk(args) -> int:
     import time
 
@@ -193,8 +260,15 @@ def run_disk(args) -> int:
     from pigfem.fem.newton import NewtonOptions
 
     t0 = time.perf_counter()
+    if args.out:  # checked before the solve, which a bad path would otherwise lose
+        check_output(args.out, "--out", (".vtu", ".vtk", ".xdmf"))
     disk = disk_from_args(args)
     material = _disk_material(args)
+    check_oversizes(args.oversize, [disk])  # before the mesh and the DOF line
+    if args.size is not None:
+        # unknowns of the P2 disk mesh, fitted to bh-53 at 0.004-0.0005 m (within 15 %)
+        est = DOFS_PER_AREA * (disk.rs - disk.ri) * disk.t / args.size**2 + DOFS_BASE
+        _check_dofs(est, args, "about ")
     if args.load == "contact":
         from pigfem.fem.disk.pipe import PipeContact, PipeContactModel
 
@@ -204,8 +278,17 @@ def run_disk(args) -> int:
         model = DiskModel(disk, material, TipLoad(args.mu), size=args.size)
         kw = {"measure": args.measure}
 
+    _check_dofs(model.dofs, args, "")
+    inputs = _disk_inputs(args, disk, material, model)
+    if not args.no_progress:
+        print(
+            f"disk: {len(args.oversize)} oversizes, {model.dofs} DOFs ...",
+            file=sys.stderr,
+            flush=True,
+        )
+
     def progress(i, pt):
-        if not args.json:
+        if not args.no_progress:
             print(
                 f"  {pt.oversize_pct:7.3f} %  fcirc {pt.fcirc:10.4g} N/rad  "
                 f"({pt.newton_iterations} Newton iterations)",
@@ -235,6 +318,7 @@ def run_disk(args) -> int:
     payload = {
         "material": args.material,
         "load": args.load,
+        "inputs": inputs,
         "results": rows,
         "dofs": sw.dofs,
         "runtime_s": time.perf_counter() - t0,
@@ -255,10 +339,38 @@ def run_disk(args) -> int:
             "Newton it.",
         ]
         text = format_table(head, [[r[k] for k in keys] for r in rows])
+        text = assumed_line(inputs) + "\n" + text
         return text + f"\n{sw.dofs} DOFs, {payload['runtime_s']:.2f} s"
 
     emit(args, payload, table)
     return 0
+
+
+def _disk_inputs(args, disk, material, model) -> dict:
+    """What ``pigfem disk`` assumed (``inputs``), defaults included."""
+    from pigfem.core.constants import E_THESIS
+
+    if args.load == "contact":
+        load, oversize = "rigid pipe wall, Coulomb friction", OVERSIZE_DEFINITIONS["contact"]
+    else:
+        load = "rim load: traction ramp on 0.3 t of the rim face at the front corner"
+        oversize = OVERSIZE_DEFINITIONS[args.measure]
+    E = getattr(material, "E", None)
+    return assumed(
+        disk,
+        args.disk,
+        material=args.material
+        + ("" if args.C10 is None else f" (C10 {args.C10}, C01 {args.C01})"),
+        E=float(args.E if args.E is not None else E if E is not None else E_THESIS),
+        E_source="--E" if args.E is not None else "thesis material modulus (Ch. 3.2)",
+        nu=float(args.nu),
+        mu=float(args.mu),
+        load=load,
+        oversize_definition=oversize,
+        mesh=f"element size {model.size:.4g} m"
+        + (" (default t/3)" if args.size is None else "")
+        + f", {model.dofs} DOFs",
+    )
 
 
 def _write_states(model, sw, out):
@@ -283,99 +395,6 @@ def _write_states(model, sw, out):
     return path
 
 
-def add_correction(sub) -> None:
-    p = sub.add_parser("correction", help="derive the FEM / analytical correction factor")
-    add_material_flags(p, choices=("hencky", "svk", "neo-hooke", "mooney-rivlin"))
-    p.add_argument(
-        "--oversize",
-        type=positive("--oversize"),
-        nargs="+",
-        default=[1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
-        metavar="PCT",
-    )
-    p.add_argument("--measure", choices=("outermost", "load_point"), default="outermost")
-    p.add_argument("--size", type=positive("--size"), default=None, help="element size [m]")
-    p.add_argument("--workers", type=int, default=1, help="parallel processes")
-    p.add_argument("--json", action="store_true")
-    p.set_defaults(func=run_correction)
-
-
-def run_correction(args) -> int:
-    from pigfem.core.inputs import material_name
-    from pigfem.studies.correction import correction_study
-
-    args.material = material_name(args.material)
-
-    def progress(c):
-        if not args.json:
-            print(
-                f"  clamping {c.clamping:.4f}, t {c.thickness * 1e3:g} mm: "
-                f"{len(c.fcirc_fem)} points, {c.runtime_s:.1f} s",
-                file=sys.stderr,
-            )
-
-    kw = {"oversizes_pct": args.oversize, "size": args.size, "measure": args.measure}
-    if args.workers > 1:
-        from concurrent.futures import ProcessPoolExecutor
-
-        with ProcessPoolExecutor(args.workers) as ex:
-            study = correction_study(args.material, executor=ex, **kw)
-    else:
-        study = correction_study(args.material, progress=progress, **kw)
-    d = study.to_dict()
-    payload = {
-        "material": d["material"],
-        "measure": d["measure"],
-        "correction_factor": d["correction_factor"],
-        "constant": d["constant"],
-        "spread": d["spread"],
-        "runtime_s": d["runtime_s"],
-        "cases": [
-            {
-                k: c[k]
-                for k in (
-                    "clamping",
-                    "thickness",
-                    "oversize_pct",
-                    "fcirc_fem",
-                    "fcirc_analytical",
-                    "ratio",
-                    "failure",
-                )
-            }
-            for c in d["cases"]
-        ],
-    }
-
-    def table() -> str:
-        rows = [
-            [
-                c["clamping"],
-                c["thickness"],
-                len(c["ratio"]),
-                min(c["ratio"]) if c["ratio"] else "",
-                max(c["ratio"]) if c["ratio"] else "",
-                (c["failure"] or "")[:60],
-            ]
-            for c in payload["cases"]
-        ]
-        text = format_table(
-            ["clamping", "t [m]", "points", "ratio min", "ratio max", "stopped"], rows
-        )
-        sp = payload["spread"]
-        return (
-            text + f"\n\ncorrection factor C = {payload['correction_factor']:.4f} "
-            f"({study.material}, oversize at the {study.measure} point); ratios "
-            f"{sp['min']:.3f}-{sp['max']:.3f}, CV {sp['cv']:.3f}; "
-            + ("constant" if study.constant else "not constant")
-            + " within 5 %"
-            + " (thesis: 1.45, constant)"
-        )
-
-    emit(args, payload, table)
-    return 0
-
-
 def add_hertz(sub) -> None:
     p = sub.add_parser(
         "hertz", help="Hertz cylinder by FEM: R = 2 m on a rigid flat (thesis App. D.2)"
@@ -383,11 +402,11 @@ def add_hertz(sub) -> None:
     # Hertz's closed form is small-strain: the linear material is this check's default
     p.add_argument("--material", default="linear", choices=("linear", "svk", "mooney-rivlin"))
     p.add_argument(
-        "--size", type=positive("--size"), default=0.1, help="element size off the contact [m]"
+        "--size", type=length("--size"), default=0.1, help="element size off the contact [m]"
     )
     p.add_argument(
         "--indentation",
-        type=positive("--indentation"),
+        type=length("--indentation"),
         nargs="+",
         default=(0.02, 0.05, 0.1, 0.2, 0.3, 0.5),
         metavar="M",
@@ -415,6 +434,16 @@ def run_hertz(args) -> int:
     )
     rows = [{k: p.row()[k] for k in keys} for p in model.run(deltas)]
     payload = {"material": args.material, "size": args.size, "dofs": model.dofs, "results": rows}
+    first = rows[0] if rows else {}
+    payload["inputs"] = assumed(
+        material=args.material,
+        E=first.get("E"),
+        nu=first.get("nu"),
+        mu=0.0,
+        load="cylinder cut face pressed down by the indentation onto a rigid frictionless flat",
+        radius=first.get("radius"),
+        mesh=f"element size {args.size:g} m off the contact, {model.dofs} DOFs",
+    )
 
     def table():
         head = ["delta [m]", "F [N/m]", "a [m]", "a Hertz", "p0 [Pa]", "p0 Hertz"]
@@ -429,7 +458,7 @@ def run_hertz(args) -> int:
             ]
             for r in rows
         ]
-        return format_table(head, body)
+        return assumed_line(payload["inputs"]) + "\n" + format_table(head, body)
 
     emit(args, payload, table)
     return 0

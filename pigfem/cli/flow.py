@@ -5,13 +5,24 @@ from __future__ import annotations
 import argparse
 
 from pigfem.cli.common import (
+    MAX_LENGTH,
+    MAX_SPEED,
+    OVERSIZE_DEFINITIONS,
+    add_correction_flag,
     add_disk_flags,
+    analytical_young,
+    assumed,
+    assumed_line,
     disk_from_args,
     emit,
+    finite,
     format_table,
+    length,
+    mu_value,
     positive,
-    young_from_args,
+    whole,
 )
+from pigfem.core.inputs import MAX_MODULUS
 
 __all__ = ["add_bypass", "add_pig", "run_bypass", "run_pig"]
 
@@ -50,14 +61,16 @@ def add_pig(sub) -> None:
     )
     p.add_argument(
         "--pipe-diameter",
-        type=positive("--pipe-diameter"),
+        type=length("--pipe-diameter"),
         default=None,
         metavar="D",
         help="pipe inner diameter [m] (or give --oversize)",
     )
-    p.add_argument("--disks", type=int, required=True, metavar="N", help="number of sealing disks")
+    p.add_argument(
+        "--disks", type=whole("--disks", 1, 100), required=True, metavar="N", help="sealing disks"
+    )
     fric = p.add_mutually_exclusive_group(required=True)
-    fric.add_argument("--mu", type=float, help="fixed friction coefficient [-]")
+    fric.add_argument("--mu", type=mu_value(), help="fixed friction coefficient [-]")
     fric.add_argument(
         "--ehl",
         action="store_true",
@@ -66,47 +79,49 @@ def add_pig(sub) -> None:
     )
     p.add_argument(
         "--E",
-        type=positive("--E"),
+        type=positive("--E", MAX_MODULUS),
         default=None,
         help="Young's modulus [Pa] (default: the disk's E_fit with --disk)",
     )
-    p.add_argument("--nu", type=float, default=0.45, help="Poisson's ratio [-]")
     p.add_argument(
-        "--correction",
-        type=positive("--correction"),
-        default=1.0,
-        help="wall force correction Cor [-]",
+        "--nu", type=finite("--nu", -1.0, 0.5), default=0.45, help="Poisson's ratio [-]"
     )
+    add_correction_flag(p)
     p.add_argument(
         "--bypass-diameter",
-        type=float,
+        type=finite("--bypass-diameter", 0.0, MAX_LENGTH),
         default=0.0,
         metavar="d",
         help="bypass diameter [m] (default 0: no bypass)",
     )
     p.add_argument(
         "--bypass-length",
-        type=positive("--bypass-length"),
+        type=length("--bypass-length"),
         default=None,
         metavar="L",
         help="bypass length [m] (default: Table 8.1's L/D times D)",
     )
-    p.add_argument("--roughness", type=float, default=1e-6, help="bypass roughness [m]")
+    p.add_argument(
+        "--roughness",
+        type=finite("--roughness", 0.0, MAX_LENGTH),
+        default=1e-6,
+        help="bypass roughness [m]",
+    )
     p.add_argument(
         "--deflector-diameter",
-        type=positive("--deflector-diameter"),
+        type=length("--deflector-diameter"),
         default=None,
         help="deflector disk diameter [m] (disk bypass pig)",
     )
     p.add_argument(
         "--deflector-gap",
-        type=positive("--deflector-gap"),
+        type=length("--deflector-gap"),
         default=None,
         help="deflector disk distance from the bypass [m] (disk bypass pig)",
     )
     p.add_argument(
         "--mixture-velocity",
-        type=float,
+        type=finite("--mixture-velocity", 0.0, MAX_SPEED),
         default=None,
         metavar="U",
         help="fluid mixture velocity [m/s]; gives the pig speed",
@@ -119,14 +134,16 @@ def add_pig(sub) -> None:
 def run_pig(args) -> int:
     from pigfem.studies.pig import BYPASS_FIELDS, pig_from_inputs
 
+    disk = disk_from_args(args)
+    E, cor, used = analytical_young(args, disk)
     design, bal = pig_from_inputs(
-        disk_from_args(args),
+        disk,
         args.disks,
-        E=young_from_args(args, "analytical"),
+        E=E,
         oversize_pct=args.oversize,
         pipe_diameter=args.pipe_diameter,
         nu=args.nu,
-        correction=args.correction,
+        correction=cor,
         mu=args.mu,
         ehl=args.ehl,
         mixture_velocity=args.mixture_velocity,
@@ -140,6 +157,18 @@ def run_pig(args) -> int:
         payload["stuck"] = None  # no flow given: speed and sticking are not computed
     payload["bypass_diameter"] = design.bypass_diameter
     payload["bypass_kind"] = design.bypass_kind if design.bypass_diameter > 0 else None
+    payload["inputs"] = assumed(
+        disk,
+        args.disk,
+        material="linear elastic (analytical wall force model, thesis Ch. 3.1)",
+        E=E,
+        E_source=used.pop("E_source"),
+        nu=float(args.nu),
+        mu=float(args.mu) if args.mu is not None else "EHL at the pig speed (thesis Ch. 5)",
+        load=f"{args.disks} sealing disks, force balance (thesis Ch. 8)",
+        oversize_definition=OVERSIZE_DEFINITIONS["analytical"],
+        correction=used,
+    )
 
     def table() -> str:
         rows = [
@@ -162,7 +191,8 @@ def run_pig(args) -> int:
             ]
             if bal.stuck_bypass_diameter is not None:
                 rows.append(["pig sticks for bypass d >", bal.stuck_bypass_diameter, "m"])
-        text = format_table(["quantity", "value", "unit"], rows)
+        text = assumed_line(payload["inputs"]) + "\n"
+        text += format_table(["quantity", "value", "unit"], rows)
         if bal.stuck:
             text += (
                 "\nnote: the pig is stuck: the whole flow through the bypass builds "
@@ -188,7 +218,7 @@ def add_bypass(sub) -> None:
     )
     flow.add_argument(
         "--velocity",
-        type=positive("--velocity"),
+        type=positive("--velocity", MAX_SPEED),
         nargs="+",
         metavar="U",
         help="bulk velocity in the bypass [m/s]",
@@ -196,40 +226,40 @@ def add_bypass(sub) -> None:
     p.add_argument("--kind", choices=("plain", "disk", "both"), default="both")
     p.add_argument(
         "--pipe-diameter",
-        type=positive("--pipe-diameter"),
+        type=length("--pipe-diameter"),
         default=g.D,
         metavar="D",
         help=f"pipe (flow tube) diameter [m] (default {g.D})",
     )
     p.add_argument(
         "--bypass-diameter",
-        type=positive("--bypass-diameter"),
+        type=length("--bypass-diameter"),
         default=g.d,
         metavar="d",
         help=f"bypass diameter [m] (default {g.d})",
     )
     p.add_argument(
         "--bypass-length",
-        type=positive("--bypass-length"),
+        type=length("--bypass-length"),
         default=g.L,
         metavar="L",
         help=f"bypass length [m] (default {g.L})",
     )
     p.add_argument(
         "--roughness",
-        type=float,
+        type=finite("--roughness", 0.0, MAX_LENGTH),
         default=g.roughness,
         help=f"roughness [m] (default {g.roughness})",
     )
     p.add_argument(
         "--deflector-diameter",
-        type=positive("--deflector-diameter"),
+        type=length("--deflector-diameter"),
         default=g.dplate,
         help=f"deflector disk diameter [m] (default {g.dplate})",
     )
     p.add_argument(
         "--deflector-gap",
-        type=positive("--deflector-gap"),
+        type=length("--deflector-gap"),
         default=g.wplate,
         help=f"deflector disk distance [m] (default {g.wplate})",
     )

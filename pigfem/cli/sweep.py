@@ -2,8 +2,13 @@
 
 from __future__ import annotations
 
-from pigfem.cli.common import emit, format_table
+import re
+
+from pigfem.cli.common import check_output, emit, format_table, whole
 from pigfem.core.errors import InputError
+
+#: what a Dask scheduler address looks like: PROTOCOL://HOST:PORT
+_SCHEDULER = re.compile(r"^(tcp|tls|ucx|ws|wss)://[A-Za-z0-9_.\-\[\]:]+:\d{1,5}$")
 
 __all__ = ["add_sweep", "run_sweep"]
 
@@ -15,13 +20,21 @@ def add_sweep(sub) -> None:
     )
     where = p.add_mutually_exclusive_group()
     where.add_argument(
-        "--workers", type=int, default=None, metavar="N", help="local processes (default: CPUs)"
+        "--workers",
+        type=whole("--workers", 1, 1024),
+        default=None,
+        metavar="N",
+        help="local processes (default: CPUs)",
     )
     where.add_argument(
         "--scheduler", default=None, metavar="tcp://HOST:PORT", help="a Dask scheduler"
     )
     where.add_argument(
-        "--local-dask", type=int, default=None, metavar="N", help="a local Dask cluster, N workers"
+        "--local-dask",
+        type=whole("--local-dask", 1, 1024),
+        default=None,
+        metavar="N",
+        help="a local Dask cluster, N workers",
     )
     p.add_argument("--out", default=None, metavar="FILE", help="output .csv or .parquet")
     p.add_argument("--plot", default=None, metavar="FILE.png", help="draw the sweep's chart")
@@ -69,6 +82,17 @@ def run_sweep(args) -> int:
     spec = sweep.load_spec(args.spec)
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be >= 1, got {args.workers}")
+    if args.scheduler is not None and not _SCHEDULER.match(args.scheduler):
+        raise InputError(
+            f"--scheduler must be a Dask scheduler address like tcp://HOST:PORT, got "
+            f"{args.scheduler!r}"
+        )
+    # output paths before any point runs: a bad one must not cost the sweep
+    check_output(
+        args.out or spec.out or f"sweep_{spec.model.name}.csv", "--out", (".csv", ".parquet")
+    )
+    if args.plot:
+        check_output(args.plot, "--plot", (".png", ".pdf", ".svg"))
     dask = args.scheduler is not None or args.local_dask is not None
     ctx = sweep.dask_executor(args.scheduler, args.local_dask) if dask else nullcontext((None, 0))
     with ctx as (executor, threads):

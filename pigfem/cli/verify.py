@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from pigfem.cli.common import emit, format_table
+from pigfem.cli.common import check_folder, check_output, emit, format_table
 from pigfem.core.errors import InputError
 
 __all__ = [
@@ -23,7 +23,12 @@ __all__ = [
 def add_verify(sub) -> None:
     p = sub.add_parser("verify", help="run verification cases and print their results")
     p.add_argument("cases", nargs="*", help="case names (default: all in verification/)")
-    p.add_argument("--level", choices=("quick", "full"), default="quick")
+    p.add_argument(
+        "--level",
+        choices=("quick", "full"),
+        default="quick",
+        help="verification level: quick (CI, minutes) or full (finer ladders)",
+    )
     _add_workers(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_verify)
@@ -85,6 +90,8 @@ def run_verify(args) -> int:
     }
 
     def table() -> str:
+        from pigfem.report.pages import format_seconds
+
         rows = []
         for run in runs:
             if run.error:
@@ -97,7 +104,7 @@ def run_verify(args) -> int:
                         "",
                         "",
                         "FAIL",
-                        f"{run.runtime_s:.2f}",
+                        format_seconds(run.runtime_s),
                     ]
                 )
             for r in run.results:
@@ -110,7 +117,7 @@ def run_verify(args) -> int:
                         r.error,
                         r.tolerance,
                         r.verdict,
-                        f"{r.runtime_s:.3g}",
+                        format_seconds(r.runtime_s),
                     ]
                 )
             for s in run.stability:
@@ -123,7 +130,7 @@ def run_verify(args) -> int:
                         "",
                         "",
                         "pass" if s.ok else "FAIL",
-                        f"{s.runtime_s:.3g}",
+                        format_seconds(s.runtime_s),
                     ]
                 )
         head = [
@@ -134,7 +141,7 @@ def run_verify(args) -> int:
             "error",
             "tolerance",
             "verdict",
-            "time [s]",
+            "time",
         ]
         verdict = "all passed" if passed else "SOME FAILED"
         return format_table(head, rows) + f"\n\n{len(runs)} cases, {verdict}"
@@ -145,9 +152,20 @@ def run_verify(args) -> int:
 
 def add_report(sub) -> None:
     p = sub.add_parser("report", help="run the verification cases and write the report")
-    p.add_argument("--level", choices=("quick", "full"), default="quick")
+    p.add_argument(
+        "--level",
+        choices=("quick", "full"),
+        default="quick",
+        help="verification level: quick (CI, minutes) or full (finer ladders)",
+    )
     p.add_argument("--out", default=None, help="output folder (default: reports/LEVEL)")
-    p.add_argument("--cases", nargs="+", default=None, help="only these cases")
+    p.add_argument(
+        "--figures-dir",
+        default=None,
+        metavar="DIR",
+        help="also keep the figures as PNG files in DIR (default: embedded in index.html only)",
+    )
+    p.add_argument("--cases", nargs="+", default=None, help="only these cases (default: all)")
     p.add_argument("--no-cache", action="store_true", help="rerun every case")
     p.add_argument("--no-render", action="store_true", help="leave out the PyVista renders")
     p.add_argument(
@@ -161,35 +179,64 @@ def add_report(sub) -> None:
 
 
 def run_report(args) -> int:
+    import tempfile
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
     from pathlib import Path
 
     from pigfem.report.build import render_all, run_cases, write_report
 
-    out = Path(args.out) if args.out else Path("reports") / args.level
+    # output folders first: a bad one must not cost the cases
+    out = check_folder(args.out or Path("reports") / args.level, "--out")
     cache = None if args.no_cache else Path("reports") / ".cache"
-    runs = run_cases(
-        args.cases, args.level, cache_dir=cache, progress=not args.json, workers=args.workers
-    )
-    renders, note = (
-        ([], "left out (--no-render)")
-        if args.no_render
-        else render_all(out / "figures", None if cache is None else cache / "scenes")
-    )
-    bench = None
-    if args.bench or (args.level == "full" and not args.cases):
-        from pigfem.bench.registry import run_benches
+    keep = check_folder(args.figures_dir, "--figures-dir") if args.figures_dir else None
+    with tempfile.TemporaryDirectory(prefix="pigfem-renders-") as tmp:
+        # the renders need no case result: they run in a process of their own beside the
+        # cases, filling the cores the case pool leaves idle near its end
+        with ProcessPoolExecutor(1, mp_context=get_context("spawn")) as renderer:
+            rendering = (
+                None
+                if args.no_render
+                else renderer.submit(
+                    render_all, keep or Path(tmp), None if cache is None else cache / "scenes"
+                )
+            )
+            runs = run_cases(
+                args.cases,
+                args.level,
+                cache_dir=cache,
+                progress=not args.json,
+                workers=args.workers,
+            )
+            bench = None
+            if args.bench or (args.level == "full" and not args.cases):
+                from pigfem.bench.registry import run_benches
 
-        bench = run_benches(
-            progress=None
-            if args.json
-            else (lambda n: print(f"bench {n} ...", file=sys.stderr, flush=True))
-        )
-    paths = write_report(runs, out, args.level, renders=renders, render_note=note, bench=bench)
+                bench = run_benches(
+                    progress=None
+                    if args.json
+                    else (lambda n: print(f"bench {n} ...", file=sys.stderr, flush=True))
+                )
+            renders, note = (
+                ([], "left out (--no-render)") if rendering is None else rendering.result()
+            )
+            # half of the figures are drawn in the (now idle) render process
+            paths = write_report(
+                runs,
+                out,
+                args.level,
+                renders=renders,
+                render_note=note,
+                bench=bench,
+                figures_dir=keep,
+                executor=renderer,
+            )
     passed = all(r.passed for r in runs)
     payload = {
         "passed": passed,
         "level": args.level,
         "files": {k: str(v) for k, v in paths.items()},
+        "figures_dir": None if keep is None else str(keep),
         "cases": [
             {"case": r.case, "passed": r.passed, "runtime_s": r.runtime_s, "error": r.error}
             for r in runs
@@ -197,12 +244,14 @@ def run_report(args) -> int:
     }
 
     def table() -> str:
+        from pigfem.report.pages import format_seconds
+
         rows = [
-            [r.case, "pass" if r.passed else "FAIL", f"{r.runtime_s:.2f}", r.error or ""]
+            [r.case, "pass" if r.passed else "FAIL", format_seconds(r.runtime_s), r.error or ""]
             for r in runs
         ]
         return (
-            format_table(["case", "verdict", "time [s]", "error"], rows)
+            format_table(["case", "verdict", "time", "error"], rows)
             + f"\n\nreport: {paths['html']}"
         )
 
@@ -211,20 +260,67 @@ def run_report(args) -> int:
 
 
 def add_render(sub) -> None:
+    from pigfem.core.inputs import DEFAULT_MATERIAL, MATERIALS
     from pigfem.report.scenes import SCENES
 
     p = sub.add_parser("render", help="off-screen PyVista render of a scene")
     p.add_argument("scene", choices=sorted(SCENES))
     p.add_argument("--out", default=None, help="PNG file (default: SCENE.png)")
+    p.add_argument(
+        "--disk", default=None, help="thesis disk (disk, oversize-shapes; default bh-53)"
+    )
+    p.add_argument(
+        "--oversize",
+        type=float,
+        nargs="+",
+        default=None,
+        metavar="PCT",
+        help="oversize [%%] (disk: one, default 6; oversize-shapes: several, default 1-6)",
+    )
+    p.add_argument(
+        "--material",
+        choices=MATERIALS,
+        default=None,
+        help=f"disk material (disk, oversize-shapes; default {DEFAULT_MATERIAL}; hertz: linear)",
+    )
+    p.add_argument("--mu", type=float, default=None, help="friction coefficient [-] (default 0.3)")
     p.add_argument("--no-cache", action="store_true", help="recompute the scene's data")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_render)
+
+
+def _scene_params(args) -> dict:
+    """The scene's data parameters from the flags; a flag the scene does not take is an error."""
+    import inspect
+
+    from pigfem.report.scenes import SCENES
+
+    takes = inspect.signature(SCENES[args.scene].data).parameters
+    params = {}
+    if args.oversize is not None:
+        if "oversize_pct" in takes:
+            if len(args.oversize) != 1:
+                raise InputError(f"render {args.scene} takes one --oversize")
+            params["oversize_pct"] = float(args.oversize[0])
+        elif "oversizes" in takes:
+            params["oversizes"] = tuple(sorted(float(o) for o in args.oversize))
+        else:
+            raise InputError(f"render {args.scene} has no oversize")
+    for flag in ("disk", "material", "mu"):
+        value = getattr(args, flag)
+        if value is not None:
+            if flag not in takes:
+                raise InputError(f"render {args.scene} does not take --{flag}")
+            params[flag] = value
+    return params
 
 
 def run_render(args) -> int:
     from pigfem.report.render import can_render
     from pigfem.report.scenes import CACHE, render_scene
 
+    params = _scene_params(args)  # bad flags before the render probe
+    out = check_output(args.out or f"{args.scene}.png", "--out", (".png",))
     ok, reason = can_render()
     if not ok:
         raise InputError(
@@ -232,9 +328,13 @@ def run_render(args) -> int:
             "libegl1 (Debian) or OSMesa"
         )
     out = render_scene(
-        args.scene, args.out or f"{args.scene}.png", cache_dir=None if args.no_cache else CACHE
+        args.scene,
+        out,
+        cache_dir=None if args.no_cache else CACHE,
+        **params,
     )
-    emit(args, {"scene": args.scene, "out": str(out)}, lambda: f"wrote {out}")
+    payload = {"scene": args.scene, "inputs": params, "out": str(out)}
+    emit(args, payload, lambda: f"wrote {out} ({args.scene}, {params or 'defaults'})")
     return 0
 
 

@@ -6,7 +6,14 @@ exit non-zero instead of a traceback, and so no solver ever returns a silent NaN
 
 from __future__ import annotations
 
-__all__ = ["ConvergenceError", "GeometryError", "InputError", "PigfemError"]
+__all__ = [
+    "CacheWarning",
+    "ConvergenceError",
+    "GeometryError",
+    "InputError",
+    "NotCompressiveError",
+    "PigfemError",
+]
 
 
 class PigfemError(Exception):
@@ -43,3 +50,12 @@ class ConvergenceError(PigfemError, RuntimeError):
         super().__init__(message)
         self.last_converged = last_converged
         self.history = tuple(history)
+
+
+class NotCompressiveError(InputError):
+    """The inputs give a state whose wall force is not compressive (``fwall <= 0``): the disk
+    would pull on the pipe wall (e.g. a pressure drop that bends it away from the wall)."""
+
+
+class CacheWarning(UserWarning):
+    """A cache entry was damaged or foreign and is rebuilt (the result is unaffected)."""

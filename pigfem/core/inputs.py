@@ -35,8 +35,8 @@ from __future__ import annotations
 
 import warnings
 
-from pigfem.core.constants import E_THESIS, NU_THESIS
-from pigfem.core.errors import InputError
+from pigfem.core.constants import CORRECTION_THESIS, E_THESIS, NU_THESIS
+from pigfem.core.errors import GeometryError, InputError
 from pigfem.core.materials import (
     MR_RATIO,
     Hencky,
@@ -52,8 +52,13 @@ __all__ = [
     "DEFAULT_MATERIAL",
     "MATERIALS",
     "MATERIAL_ALIASES",
+    "MAX_MODULUS",
     "MODEL_FAMILIES",
+    "MU_MAX",
+    "NONNEGATIVE_RESULTS",
     "PigfemDeprecationWarning",
+    "check_finite",
+    "check_mu",
     "disk_from",
     "material_from",
     "material_name",
@@ -69,10 +74,119 @@ MATERIAL_ALIASES = {"stvk": "svk"}
 #: model families with their own default Young's modulus (see :func:`young_modulus`)
 MODEL_FAMILIES = ("analytical", "fem", "ehl")
 _GEOMETRY = ("rs", "ri", "t", "clamping")
+#: largest Coulomb friction coefficient [-] any model accepts: dry elastomer on steel
+#: reaches about 1-2 (Roberts, Rubber Chem. Technol. 65, 1992); beyond it one constant
+#: Coulomb coefficient no longer describes a sealing disk's contact
+MU_MAX = 2.0
 
 
 class PigfemDeprecationWarning(FutureWarning):
     """An input spelling that still works but will be removed (shown to users by default)."""
+
+
+#: result fields that are physically >= 0 wherever a command or a sweep reports them (wall
+#: forces and their friction, friction coefficients, loss coefficients and pressure drops of
+#: a flow, moduli, counts, run times): a negative one is nonsense, never a result. Film
+#: heights are not among them: a mean-plane separation below the asperities is negative.
+NONNEGATIVE_RESULTS = frozenset(
+    {
+        "fwall",
+        "fcirc",
+        "ffriction",
+        "faxial",
+        "mu",
+        "mu_asperity",
+        "mu_fluid",
+        "friction_asperity",
+        "friction_fluid",
+        "fanning",
+        "darcy",
+        "cd",
+        "re",
+        "E",
+        "E_gent",
+        "E_bs",
+        "runtime_s",
+        "dofs",
+        "nodes",
+        "iterations",
+        "newton_iterations",
+        "dp_drive",
+        "dp_drive_unloaded",
+        "cordell_K",
+        "force",
+        "half_width",
+        "peak_pressure",
+    }
+)
+
+
+#: stiffest Young's modulus accepted [Pa]: above diamond's (about 1.05e12 Pa)
+MAX_MODULUS = 1.0e12
+
+
+def check_mu(mu: float, name: str = "mu") -> float:
+    """``mu`` as a float when it is a physical friction coefficient, ``0 <= mu <= MU_MAX``.
+
+    Parameters
+    ----------
+    mu : float
+        Coulomb friction coefficient [-].
+    name : str
+        The name the user gave it (``"mu"``, ``"--wall-mu"``, ...), used in the message.
+
+    Raises
+    ------
+    InputError
+        Outside ``[0, MU_MAX]`` (:data:`MU_MAX`), or not a finite number.
+
+    Examples
+    --------
+    >>> check_mu(0.9)
+    0.9
+    """
+    try:
+        v = float(mu)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number, got {mu!r}") from None
+    if not 0.0 <= v <= MU_MAX:
+        raise InputError(
+            f"{name} (friction coefficient) must lie in [0, {MU_MAX:g}] (dry rubber on "
+            f"steel reaches about 1-2), got {mu}"
+        )
+    return v
+
+
+def check_finite(name: str, value, *, positive: bool = False, nonnegative: bool = False):
+    """``value`` if every entry is finite (and of the sign asked for), else ``InputError``.
+
+    Parameters
+    ----------
+    name : str
+        What the value is, in the user's words (``"wall force fwall"``).
+    value : float or array_like
+        The value(s) to check, in the unit of ``name``.
+    positive, nonnegative : bool
+        Also require ``> 0`` or ``>= 0``.
+
+    Examples
+    --------
+    >>> check_finite("thickness", 0.013, positive=True)
+    0.013
+    """
+    import numpy as np
+
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number, got {value!r}") from None
+    if not np.all(np.isfinite(a)):
+        raise InputError(f"{name} must be finite, got {value}")
+    if positive and not np.all(a > 0):
+        raise InputError(f"{name} must be > 0, got {value}")
+    if nonnegative and not np.all(a >= 0):
+        raise InputError(f"{name} must be >= 0, got {value}")
+    return value
 
 
 def material_name(name: str) -> str:
@@ -130,16 +244,31 @@ def disk_from(
     ------
     InputError
         Without a name and without all of ``rs``, ``ri``, ``t``, ``clamping``.
+    GeometryError
+        For a disk that is no plate: ``t`` not smaller than the free length ``rs - rp``.
     """
     geom = {"rs": rs, "ri": ri, "t": t, "clamping": clamping, "chamfer": chamfer}
     if disk is not None:
-        return get_disk(disk, **geom)
+        if not isinstance(disk, str):
+            raise InputError(f"disk must be a thesis disk name, got {disk!r}")
+        return _plate(get_disk(disk, **geom))
     missing = [k for k in _GEOMETRY if geom[k] is None]
     if missing:
         raise InputError(
             f"give a disk name or all of rs, ri, t, clamping (missing: {', '.join(missing)})"
         )
-    return SealingDisk(**{k: v for k, v in geom.items() if v is not None})
+    return _plate(SealingDisk(**{k: v for k, v in geom.items() if v is not None}))
+
+
+def _plate(disk: SealingDisk) -> SealingDisk:
+    """``disk`` if it is a plate: thinner than its free (bent) length ``rs - rp``."""
+    if not disk.t < disk.free_length:
+        raise GeometryError(
+            f"thickness t = {disk.t:g} m is not smaller than the free length rs - rp = "
+            f"{disk.free_length:.4g} m: the disk is no plate, and every model here bends a "
+            "plate (thesis Ch. 3.1)"
+        )
+    return disk
 
 
 def young_modulus(
@@ -148,6 +277,7 @@ def young_modulus(
     shore: float | None = None,
     disk: str | None = None,
     model: str = "analytical",
+    correction: float | None = None,
 ) -> float:
     """Young's modulus [Pa] by pigfem's one rule (see the module notes).
 
@@ -162,25 +292,47 @@ def young_modulus(
     model : {"analytical", "fem", "ehl"}
         The model family that will use the modulus: the analytical wall force model (and the
         pig balance), or a model of the material itself (finite elements, EHL contact).
+    correction : float, optional
+        The factor C [-] in a Baker Hughes disk's ``E_fit = C E`` (thesis Table 4.1
+        caption: C = 1.45, E = 12.25 MPa), for the analytical default only; ``None`` keeps
+        the thesis's C. A disk whose ``E_fit`` was measured (Rosen) has no such factor.
 
     Raises
     ------
     InputError
         For ``E`` and ``shore`` together, an unknown family, or an analytical model with
-        neither ``E``, ``shore`` nor a named disk.
+        neither ``E``, ``shore`` nor a named disk; a ``correction`` for a disk whose
+        ``E_fit`` is not ``1.45 E``.
+
+    Examples
+    --------
+    >>> round(young_modulus(disk="bh-53", correction=1.3) / 1e6, 4)
+    15.925
     """
     if model not in MODEL_FAMILIES:
         raise InputError(f"model family must be one of {MODEL_FAMILIES}, got {model!r}")
     if E is not None and shore is not None:
         raise InputError("give E or shore, not both")
     if E is not None:
-        return float(E)
+        E = float(check_finite("E (Young's modulus) [Pa]", E, positive=True))
+        if E > MAX_MODULUS:
+            raise InputError(f"E (Young's modulus) must be at most {MAX_MODULUS:g} Pa, got {E:g}")
+        return E
     if shore is not None:
         return float(shore_to_E_gent(shore))
     if model != "analytical":
         return E_THESIS
     if disk is not None:
-        return get_disk_spec(disk).E_fit
+        E_fit = get_disk_spec(disk).E_fit
+        if correction is None:
+            return E_fit
+        # only an E_fit that is the thesis's factor times the material modulus has a factor
+        if abs(E_fit / (CORRECTION_THESIS * E_THESIS) - 1.0) > 1e-12:
+            raise InputError(
+                f"disk {disk!r} has a measured E_fit ({E_fit / 1e6:g} MPa), not "
+                f"{CORRECTION_THESIS} x {E_THESIS / 1e6:g} MPa: a correction factor does not apply"
+            )
+        return float(check_finite("correction factor [-]", correction, positive=True)) * E_THESIS
     raise InputError("give E [Pa] or shore (Shore A) when no named disk gives E_fit")
 
 

@@ -191,6 +191,8 @@ def _spec(name, geom, clamping, E_fit, shore, text):
     return DiskSpec(name, SealingDisk(clamping=clamping, **geom), E_fit, shore, text)
 
 
+#: the thesis's disks by their command-line name (``bh-53``, ``bh-62``, ``bh-76``,
+#: ``rosen-75``, ``rosen-65``, ``rosen-75-13mm``), each with its fitted modulus (Table 4.1)
 DISKS: dict[str, DiskSpec] = {
     s.name: s
     for s in (

@@ -22,5 +22,9 @@ __all__, __getattr__, __dir__ = lazy_exports(
         "reynolds_number": "pressure_drop",
         "BypassState": "pig_speed",
         "bypass_pig_velocity": "pig_speed",
+        "PigDesign": "balance",
+        "cordell_K": "balance",
+        "driving_pressure": "balance",
+        "stuck_bypass_diameter": "balance",
     },
 )

@@ -210,6 +210,16 @@ def oversize_for_pipe_diameter(disk: SealingDisk, pipe_diameter: float) -> float
     """
     if not (math.isfinite(pipe_diameter) and pipe_diameter > 0.0):
         raise InputError(f"pipe diameter must be finite and > 0 m, got {pipe_diameter}")
+    if not 0.5 * pipe_diameter < disk.rs:
+        raise InputError(
+            f"the pipe (D = {pipe_diameter:g} m) is not narrower than the disk (2 rs = "
+            f"{2.0 * disk.rs:g} m): a sealing disk needs an oversize > 0"
+        )
+    if not 0.5 * pipe_diameter > disk.rp:
+        raise InputError(
+            f"the pipe (D = {pipe_diameter:g} m) is narrower than the spacer (2 rp = "
+            f"{2.0 * disk.rp:.4g} m): the disk cannot bend into it"
+        )
     return float(disk.oversize_pct(0.5 * pipe_diameter))
 
 
@@ -289,7 +299,7 @@ def stuck_bypass_diameter(
     .. math:: \\tfrac12 \\rho C_d(d) \\frac{A_0^2}{A_1(d)^2} u_{mix}^2 = \\Delta P_{drive}
 
     The left side falls monotonically with ``d`` (for a fixed deflector), so Brent's
-    method on ``(0, D]`` finds the one root.
+    method on ``(0, D]`` (below the deflector's diameter for a disk bypass) finds the one root.
 
     Examples
     --------
@@ -319,9 +329,11 @@ def stuck_bypass_diameter(
             - dp_drive
         )
 
-    if excess(D) >= 0.0:
+    # a disk bypass stays narrower than its deflector disk (the deflector covers the bore)
+    hi = D if design.deflector_diameter is None else design.deflector_diameter * (1.0 - 1e-9)
+    if excess(hi) >= 0.0:
         return None
-    lo = D
+    lo = hi
     while excess(lo) < 0.0:  # a loss without flow area grows without bound as d -> 0
         lo *= 0.5
-    return float(brentq(excess, lo, D, xtol=1e-15 * D, rtol=4.0 * np.finfo(float).eps))
+    return float(brentq(excess, lo, hi, xtol=1e-15 * D, rtol=4.0 * np.finfo(float).eps))

@@ -52,6 +52,13 @@ KINDS = ("plain", "disk")
 #: which diameter divides L in the friction term: "bypass" (d, the bore's own; default) or
 #: "pipe" (D, as Eq. 8.4 is printed in the thesis)
 FRICTION_BASES = ("bypass", "pipe")
+#: largest relative roughness eps/d of the bore: the range of the Moody chart (Moody, Trans.
+#: ASME 66, 1944) that Churchill's correlation fits
+MAX_REL_ROUGHNESS = 0.05
+#: densest fluid accepted [kg/m^3]: above mercury (13 534), the densest liquid
+MAX_DENSITY = 2.0e4
+#: most viscous fluid accepted [Pa s]: above heavy bitumen (about 1e5)
+MAX_VISCOSITY = 1.0e6
 
 
 def _area_ratio(area_ratio):
@@ -83,8 +90,18 @@ class Fluid:
     viscosity: float
 
     def __post_init__(self) -> None:
-        _check_positive("rho", self.rho)
+        _check_positive("density rho", self.rho)
         _check_positive("viscosity", self.viscosity)
+        if self.rho > MAX_DENSITY:
+            raise InputError(
+                f"density {self.rho:g} kg/m^3 is above {MAX_DENSITY:g}, denser than any "
+                "pipeline fluid"
+            )
+        if self.viscosity > MAX_VISCOSITY:
+            raise InputError(
+                f"viscosity {self.viscosity:g} Pa s is above {MAX_VISCOSITY:g} Pa s, more "
+                "viscous than any fluid a pig is driven through"
+            )
 
 
 @dataclass(frozen=True)
@@ -121,11 +138,28 @@ class BypassGeometry:
             raise InputError(f"bypass diameter d must lie in [0, D = {self.D}] m, got {self.d}")
         if not (math.isfinite(self.roughness) and self.roughness >= 0.0):
             raise InputError(f"roughness must be >= 0 m, got {self.roughness}")
+        if self.d > 0 and self.roughness > MAX_REL_ROUGHNESS * self.d:
+            raise InputError(
+                f"roughness {self.roughness:g} m is more than {MAX_REL_ROUGHNESS:g} of the "
+                f"bypass diameter d = {self.d:g} m, beyond the range of Churchill's friction "
+                "factor (the Moody chart)"
+            )
         if (self.dplate is None) != (self.wplate is None):
             raise InputError("give both dplate and wplate for a disk bypass, or neither")
         if self.dplate is not None:
             _check_positive("deflector disk diameter dplate", self.dplate)
             _check_positive("deflector disk distance wplate", self.wplate)
+            if not self.d < self.dplate < self.D:
+                raise InputError(
+                    f"the deflector disk (diameter {self.dplate:g} m) must be wider than the "
+                    f"bypass (d = {self.d:g} m) and fit in the pipe (D = {self.D:g} m)"
+                )
+            if not self.wplate < self.D:
+                raise InputError(
+                    f"the deflector disk distance {self.wplate:g} m must be smaller than the "
+                    f"pipe diameter D = {self.D:g} m: farther away the disk no longer turns "
+                    "the bypass jet, which Eq. 8.5 assumes"
+                )
 
     @property
     def area_ratio(self) -> float:
@@ -477,9 +511,21 @@ def bypass_pressure_drop(
     else:
         velocity = np.atleast_1d(np.asarray(velocity, dtype=float))
         re = reynolds_number(velocity, geometry.d, fluid)
+    if np.any(~np.isfinite(velocity)) or np.any(~np.isfinite(re)):
+        raise InputError(
+            "the bypass velocity or Reynolds number is not finite: density, viscosity, "
+            "velocity or Re too large"
+        )
     fan = np.atleast_1d(churchill_fanning(re, geometry.roughness / geometry.d))
     cd = np.atleast_1d(bypass_cd(geometry, re, kind=kind, friction_on=friction_on))
-    dp = 0.5 * fluid.rho * cd * velocity**2
+    with np.errstate(over="ignore"):  # an overflow is reported below, in the user's terms
+        dp = 0.5 * fluid.rho * cd * velocity**2
+    if np.any(~np.isfinite(dp)):
+        i = int(np.argmax(~np.isfinite(dp)))
+        raise InputError(
+            f"the bypass pressure drop overflows at a bypass velocity of {velocity[i]:g} m/s "
+            f"(Re = {re[i]:g}): that flow is far outside the model's range"
+        )
     return BypassDrop(kind, re, velocity, fan, 4.0 * fan, cd, dp)
 
 

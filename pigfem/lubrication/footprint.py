@@ -105,8 +105,9 @@ class EHLParams:
             raise InputError(f"chamfer must be >= 0 m, got {self.chamfer}")
         if not -1.0 < self.nu < 0.5:
             raise InputError(f"nu must lie in (-1, 0.5), got {self.nu}")
-        if not (np.isfinite(self.mu_dry) and self.mu_dry >= 0):
-            raise InputError(f"mu_dry must be >= 0, got {self.mu_dry}")
+        from pigfem.core.inputs import check_mu
+
+        check_mu(self.mu_dry, "mu_dry")  # the one friction range of every front end
         if not np.isfinite(self.dp):
             raise InputError(f"dp must be finite, got {self.dp}")
 

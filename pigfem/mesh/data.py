@@ -171,7 +171,12 @@ def cache_dir(path=None) -> Path:
 
 
 def load(path: Path):
-    """``(p, t, segments)`` of a cache file, or None when it is missing or unreadable."""
+    """``(p, t, segments)`` of a cache file, or None when it is missing or damaged.
+
+    A damaged file (truncated, empty, bit-flipped: the zip CRC of each array catches it;
+    foreign; or arrays that are no mesh) gives one :class:`~pigfem.core.errors.CacheWarning`
+    line, and the caller rebuilds the mesh and overwrites the file.
+    """
     if not path.is_file():
         return None
     try:
@@ -179,18 +184,56 @@ def load(path: Path):
             p, t = z["p"], z["t"]
             segs = {k[4:]: z[k] for k in z.files if k.startswith("seg:")}
             order = json.loads(str(z["meta"]))["boundaries"]
-        return p, t, {n: segs[n] for n in order}
-    except (OSError, ValueError, KeyError):
-        return None  # a corrupt or foreign file: the caller rebuilds and overwrites it
+        segs = {n: segs[n] for n in order}
+        _check_arrays(p, t, segs)
+        return p, t, segs
+    except Exception as exc:  # zipfile, zlib, EOF, OS, JSON and format errors alike
+        import warnings
+
+        from pigfem.core.errors import CacheWarning
+
+        why = " ".join(str(exc).split())[:120]
+        warnings.warn(
+            f"mesh cache {path.name} is damaged ({type(exc).__name__}: {why}); it is rebuilt",
+            CacheWarning,
+            stacklevel=3,
+        )
+        return None
+
+
+def _check_arrays(p, t, segs) -> None:
+    """ValueError unless ``p``, ``t`` and ``segs`` are a mesh's node, element and segment
+    arrays (shapes, finite coordinates, indices in range)."""
+    if p.ndim != 2 or p.shape[0] != 2 or not np.all(np.isfinite(p)):
+        raise ValueError("the node array is not (2, n) finite coordinates")
+    n = p.shape[1]
+    for name, a in {"elements": t, **segs}.items():
+        if a.ndim != 2 or a.dtype.kind not in "iu" or a.size == 0:
+            raise ValueError(f"{name} are not an integer index array")
+        if a.min() < 0 or a.max() >= n:
+            raise ValueError(f"{name} index nodes that do not exist")
+    if t.shape[0] not in (3, 4):
+        raise ValueError("elements are neither triangles nor quadrilaterals")
 
 
 def store(path: Path, p, t, segs, info: MeshInfo) -> None:
-    """Write a cache file atomically (a failed write leaves no file)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Write a cache file atomically (a failed write leaves no file); a cache folder that
+    cannot be written is skipped with one warning line (the mesh is still returned)."""
     arrays = {"p": p, "t": t, "meta": np.array(json.dumps(info.to_dict()))}
     arrays.update({f"seg:{n}": s for n, s in segs.items()})
-    # write then rename, so a concurrent reader never sees half a file
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz.tmp")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        # write then rename, so a concurrent reader never sees half a file
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz.tmp")
+    except OSError as exc:
+        import warnings
+
+        from pigfem.core.errors import CacheWarning
+
+        warnings.warn(
+            f"mesh cache {path.parent} not written ({exc.strerror})", CacheWarning, stacklevel=3
+        )
+        return
     try:
         with os.fdopen(fd, "wb") as fh:
             np.savez_compressed(fh, **arrays)

@@ -13,16 +13,26 @@ import json
 import math
 import platform
 import sys
+import tempfile
 from collections.abc import Iterable, Sequence
+from concurrent.futures import Executor
 from importlib import metadata
 from pathlib import Path
 
-from pigfem.report.pages import html_page, markdown_page
+from pigfem.report.htmlpage import html_page
+from pigfem.report.pages import markdown_page
 from pigfem.verify.case import Case, CaseRun, Result
 from pigfem.verify.discovery import discover, get_case, source_digest
 from pigfem.verify.parallel import run_parallel
 
-__all__ = ["case_cache_key", "environment", "run_cases", "write_report"]
+__all__ = [
+    "case_cache_key",
+    "environment",
+    "read_cached_run",
+    "run_cases",
+    "write_cached_run",
+    "write_report",
+]
 
 _VERSIONS = (
     "pigfem",
@@ -96,7 +106,9 @@ def run_cases(
             key = case_cache_key(case, level)
             paths[case.name] = Path(cache_dir) / f"{case.name}-{level}-{key}.json"
             if case.name not in runs and paths[case.name].exists():
-                runs[case.name] = CaseRun.from_dict(json.loads(paths[case.name].read_text()))
+                cached = read_cached_run(paths[case.name], case.name, level)
+                if cached is not None:
+                    runs[case.name] = cached
     # a case named twice runs once: its runs would differ in run times only
     todo = list(dict.fromkeys(c.name for c in cases if c.name not in runs))
     bar = None
@@ -109,11 +121,7 @@ def run_cases(
     def arrived(run: CaseRun | None, running: list[str]) -> None:
         if run is not None:
             if cache_dir is not None and run.error is None:
-                Path(cache_dir).mkdir(parents=True, exist_ok=True)
-                # written aside and renamed: an interrupt never leaves a torn entry behind
-                tmp = paths[run.case].with_suffix(".tmp")
-                tmp.write_text(json.dumps(run.to_dict(), allow_nan=False))
-                tmp.replace(paths[run.case])
+                write_cached_run(paths[run.case], run)
         if bar is not None:
             # the names first, unrendered, so that the bar never shows a finished case
             bar.set_postfix_str(", ".join(running), refresh=run is None)
@@ -143,11 +151,76 @@ def _expected_runtimes(
         entries = sorted(Path(cache_dir).glob(f"{name}-{level}-*.json"), key=_mtime)
         for path in reversed(entries):
             try:
-                out[name] = float(json.loads(path.read_text())["runtime_s"])
-                break
+                t = float(json.loads(path.read_text())["run"]["runtime_s"])
             except (OSError, ValueError, KeyError, TypeError):
                 continue  # a torn or foreign file is no hint
+            if math.isfinite(t) and t >= 0:
+                out[name] = t
+                break
     return out
+
+
+def _canonical(d) -> bytes:
+    """The one byte form of a cached run that its digest is taken of."""
+    return json.dumps(d, sort_keys=True, separators=(",", ":"), allow_nan=False).encode()
+
+
+def write_cached_run(path: Path, run: CaseRun) -> None:
+    """Write ``run`` to the report cache with the SHA-256 of its canonical JSON, atomically
+    (a temporary file in the same folder, then ``os.replace``); a cache that cannot be
+    written is skipped with a one-line warning (the report does not need it)."""
+    import os
+    import tempfile
+    import warnings
+
+    from pigfem.core.errors import CacheWarning
+
+    d = run.to_dict()
+    entry = {"digest": hashlib.sha256(_canonical(d)).hexdigest(), "run": d}
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".tmp")
+        try:
+            with os.fdopen(fd, "w") as fh:
+                fh.write(json.dumps(entry, allow_nan=False))
+            os.replace(tmp, path)
+        finally:
+            Path(tmp).unlink(missing_ok=True)
+    except OSError as exc:
+        warnings.warn(f"report cache {path.parent} not written: {exc}", CacheWarning, stacklevel=2)
+
+
+def read_cached_run(path: Path, case: str, level: str) -> CaseRun | None:
+    """The cached run in ``path``, or None (with a one-line warning) when the entry is
+    damaged: unreadable, not of this case and level, its digest does not match its content
+    (a changed value), or a check in it passes with a non-finite value or error (a NaN is
+    never a pass). The caller then runs the case again and overwrites the entry."""
+    import warnings
+
+    from pigfem.core.errors import CacheWarning
+
+    try:
+        entry = json.loads(path.read_bytes())
+        d = entry["run"]
+        if entry["digest"] != hashlib.sha256(_canonical(d)).hexdigest():
+            raise ValueError("its digest does not match its content")
+        run = CaseRun.from_dict(d)
+        if run.case != case or run.level != level:
+            raise ValueError(f"it holds {run.case} at {run.level}")
+        for r in run.results:
+            numbers = (r.value, r.error, r.tolerance)
+            if r.passed and not (all(map(math.isfinite, numbers)) and r.error <= r.tolerance):
+                raise ValueError(f"{r.quantity} passes with value {r.value}, error {r.error}")
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+        why = str(exc) if isinstance(exc, ValueError) else f"{type(exc).__name__}: {exc}"
+        warnings.warn(
+            f"report cache entry {path.name} is damaged ({' '.join(why.split())[:200]}); "
+            f"{case} runs again",
+            CacheWarning,
+            stacklevel=2,
+        )
+        return None
+    return run
 
 
 def _mtime(path: Path) -> float:
@@ -257,11 +330,16 @@ def write_report(
     renders: Sequence[Path] = (),
     render_note: str = "",
     bench: dict | None = None,
+    figures_dir: Path | None = None,
+    executor: Executor | None = None,
 ) -> dict[str, Path]:
-    """Write ``index.html``, ``report.md``, ``results.json`` and ``figures/`` to ``outdir``.
+    """Write ``index.html``, ``report.md`` and ``results.json`` to ``outdir``.
 
     ``renders`` are PNGs embedded in a section of their own (``render_note`` says why some
     are missing); ``bench`` is the output of :func:`pigfem.bench.registry.run_benches`.
+    The case figures are embedded in ``index.html`` only, unless ``figures_dir`` asks for
+    them as files too (then ``report.md`` links them). With ``executor`` (a process pool)
+    every other case's figures are drawn there, beside this process.
 
     Returns
     -------
@@ -270,7 +348,18 @@ def write_report(
     """
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
-    figs = _figures(runs, outdir / "figures")
+    with tempfile.TemporaryDirectory(prefix="pigfem-figures-") as tmp:
+        figdir = Path(figures_dir) if figures_dir is not None else Path(tmp)
+        if executor is None:
+            figs = _figures(runs, figdir)
+        else:
+            aside = executor.submit(_figures, list(runs[1::2]), figdir)
+            figs = _figures(runs[0::2], figdir)
+            figs.update(aside.result())
+        return _write_pages(runs, outdir, level, figs, renders, render_note, bench, figures_dir)
+
+
+def _write_pages(runs, outdir, level, figs, renders, render_note, bench, figures_dir):
     env = environment()
     cases = {}
     for run in runs:
@@ -286,7 +375,12 @@ def write_report(
         "bench": bench,
     }
     (outdir / "results.json").write_text(json.dumps(payload, indent=1, allow_nan=False))
-    extra = {"renders": list(renders), "render_note": render_note, "bench": bench}
+    extra = {
+        "renders": list(renders),
+        "render_note": render_note,
+        "bench": bench,
+        "figures_kept": figures_dir is not None,
+    }
     md = markdown_page(runs, cases, figs, env, level, outdir, extra)
     (outdir / "report.md").write_text(md)
     (outdir / "index.html").write_text(html_page(runs, cases, figs, env, level, extra))

@@ -1,5 +1,6 @@
-"""The pages of the verification report: Markdown and self-contained HTML (figures embedded
-as base64 PNG), built from the case runs by :func:`pigfem.report.build.write_report`.
+"""The pieces of the verification report's pages and its Markdown page, built from the case
+runs by :func:`pigfem.report.build.write_report` (the HTML page is
+:mod:`pigfem.report.htmlpage`).
 
 The texts of a case (description, source, tolerance reason, result quantities, sources and
 notes) are written in reStructuredText/numpydoc inline markup; :func:`rst_inline_to_html`
@@ -8,9 +9,9 @@ and :func:`rst_inline_to_markdown` render it on the two pages.
 
 from __future__ import annotations
 
-import base64
 import html
 import math
+import os
 import re
 from collections.abc import Collection, Sequence
 from pathlib import Path
@@ -18,8 +19,8 @@ from pathlib import Path
 from pigfem.verify.case import CaseRun
 
 __all__ = [
+    "format_seconds",
     "format_value",
-    "html_page",
     "markdown_page",
     "rst_blocks_to_html",
     "rst_inline_to_html",
@@ -163,6 +164,19 @@ def _dedent(lines: list[str]) -> str:
     return "\n".join(ln[n:] for ln in lines)
 
 
+def format_seconds(seconds: float | None) -> str:
+    """A run time [s] as the report writes every run time: two decimals and the unit.
+
+    Examples
+    --------
+    >>> format_seconds(30.444), format_seconds(0.0004)
+    ('30.44 s', '0.00 s')
+    """
+    if seconds is None or not math.isfinite(seconds):
+        return ""
+    return f"{seconds:.2f} s"
+
+
 def format_value(v) -> str:
     if v is None:
         return ""
@@ -182,7 +196,7 @@ _HEAD = [
     "error",
     "tolerance",
     "pass",
-    "time [s]",
+    "time",
 ]
 
 
@@ -202,7 +216,7 @@ def _summary_rows(runs: Sequence[CaseRun]) -> list[tuple[bool, list[str]]]:
                         "",
                         "",
                         "FAIL",
-                        format_value(run.runtime_s),
+                        format_seconds(run.runtime_s),
                     ],
                 )
             )
@@ -219,7 +233,7 @@ def _summary_rows(runs: Sequence[CaseRun]) -> list[tuple[bool, list[str]]]:
                         format_value(r.error),
                         format_value(r.tolerance),
                         r.verdict,
-                        format_value(r.runtime_s),
+                        format_seconds(r.runtime_s),
                     ],
                 )
             )
@@ -236,7 +250,7 @@ _GLANCE = [
     "thesis comparisons",
     "stability",
     "verdict",
-    "time [s]",
+    "time",
 ]
 
 
@@ -266,7 +280,7 @@ def _glance_rows(runs: Sequence[CaseRun], cases) -> list[tuple[bool, list[str]]]
                     comp,
                     stab,
                     verdict,
-                    format_value(run.runtime_s),
+                    format_seconds(run.runtime_s),
                 ],
             )
         )
@@ -280,7 +294,7 @@ _LEGEND = (
 )
 
 
-_STAB_HEAD = ["case", "model", "input", "outcome", "detail", "iterations", "time [s]"]
+_STAB_HEAD = ["case", "model", "input", "outcome", "detail", "iterations", "time"]
 #: model and inputs are written by the cases; a detail may be an exception message, verbatim
 _STAB_RST = (1, 2)
 
@@ -296,7 +310,7 @@ def _stability_rows(runs: Sequence[CaseRun]) -> list[tuple[bool, list[str]]]:
                 s.outcome,
                 s.detail,
                 format_value(s.iterations),
-                format_value(s.runtime_s),
+                format_seconds(s.runtime_s),
             ],
         )
         for run in runs
@@ -320,13 +334,38 @@ def _md_row(row: Sequence[str], rst: Collection[int] = ()) -> list[str]:
     ]
 
 
+def _md_link(path: Path, outdir: Path) -> str:
+    return Path(os.path.relpath(path, outdir)).as_posix()
+
+
 def markdown_page(runs, cases, figs, env, level, outdir: Path, extra) -> str:
-    """The report as Markdown (figures linked relative to ``outdir``)."""
+    """The report as Markdown: the findings first, then the cases, then the long tables.
+
+    Figures are linked relative to ``outdir`` when they were kept as files
+    (``extra["figures_kept"]``); otherwise the page points to ``index.html``, where they
+    are embedded.
+    """
+    from pigfem.report.findings import findings
+
+    md = rst_inline_to_markdown
+    kept = extra.get("figures_kept", True)
     n_pass = sum(r.passed for r in runs)
     lines = [
         f"# pigfem verification report ({level})",
         "",
         f"{n_pass} of {len(runs)} cases passed.",
+        "",
+        "## What the thesis claimed and what pigfem found",
+        "",
+        "| thesis claim | thesis | pigfem's verdict | pigfem's number | why | case |",
+        "|---|---|---|---|---|---|",
+    ]
+    ran = {r.case for r in runs}
+    for f in findings(runs):
+        link = f"[{f.case}](#{f.case})" if f.case in ran else f.case
+        row = [f.claim, f.source, f.verdict, f.number, f.why, link]
+        lines.append("| " + " | ".join(c.replace("|", "/") for c in row) + " |")
+    lines += [
         "",
         "## Cases at a glance",
         "",
@@ -336,7 +375,38 @@ def markdown_page(runs, cases, figs, env, level, outdir: Path, extra) -> str:
     lines += [
         "| " + " | ".join(_md_row(row, _GLANCE_RST)) + " |" for _, row in _glance_rows(runs, cases)
     ]
-    lines += ["", _LEGEND, "", "## All results", ""]
+    lines += ["", _LEGEND, "", "## Cases", ""]
+    if not kept:
+        lines += ["The figures are embedded in `index.html` (`--figures-dir` keeps files).", ""]
+    for run in runs:
+        case = cases.get(run.case)
+        verdict = "passed" if run.passed else "FAILED"
+        lines += [f"### {run.case}", "", f"{verdict}, {format_seconds(run.runtime_s)}", ""]
+        if case is not None:
+            lines += [
+                f"Reference: {md(case.source)}",
+                "",
+                f"Question: {md(case.title)}",
+                "",
+            ]
+        if run.error:
+            lines += [f"**Error:** `{run.error}`", ""]
+        if kept:
+            for p in figs.get(run.case, []):
+                lines += [f"![{p.stem}]({_md_link(p, outdir)})", ""]
+        notes = [f"- {md(r.quantity)}: {md(r.note)}" for r in run.results if r.note]
+        if notes:
+            lines += ["Notes:", "", *notes, ""]
+        if case is not None:
+            lines += [md(case.description), "", f"Tolerances: {md(case.tolerance_reason)}", ""]
+    if extra["renders"] or extra["render_note"]:
+        lines += ["## Renders", ""]
+        if kept:
+            lines += [f"![{p.stem}]({_md_link(p, outdir)})" for p in extra["renders"]]
+        if extra["render_note"]:
+            lines += ["", f"Missing renders: {extra['render_note']}"]
+        lines.append("")
+    lines += ["## All results", ""]
     lines.append("| " + " | ".join(_HEAD) + " |")
     lines.append("|" + "---|" * len(_HEAD))
     for ok, row in _summary_rows(runs):
@@ -354,38 +424,7 @@ def markdown_page(runs, cases, figs, env, level, outdir: Path, extra) -> str:
             "|" + "---|" * len(_STAB_HEAD),
         ]
         lines += ["| " + " | ".join(_md_row(row, _STAB_RST)) + " |" for _, row in stab]
-    lines += ["", "## Cases", ""]
-    for run in runs:
-        case = cases.get(run.case)
-        verdict = "passed" if run.passed else "FAILED"
-        lines += [f"### {run.case} ({verdict}, {run.runtime_s:.2f} s)", ""]
-        if case is not None:
-            md = rst_inline_to_markdown
-            lines += [
-                f"*{md(case.title)}*",
-                "",
-                md(case.description),
-                "",
-                f"Source: {md(case.source)}. Tolerances: {md(case.tolerance_reason)}",
-                "",
-            ]
-        if run.error:
-            lines += [f"**Error:** `{run.error}`", ""]
-        for p in figs.get(run.case, []):
-            lines += [f"![{p.stem}]({p.relative_to(outdir).as_posix()})", ""]
-        notes = [
-            f"- {rst_inline_to_markdown(r.quantity)}: {rst_inline_to_markdown(r.note)}"
-            for r in run.results
-            if r.note
-        ]
-        if notes:
-            lines += ["Notes:", "", *notes, ""]
-    if extra["renders"] or extra["render_note"]:
-        lines += ["## Renders", ""]
-        lines += [f"![{p.stem}]({p.relative_to(outdir).as_posix()})" for p in extra["renders"]]
-        if extra["render_note"]:
-            lines += ["", f"Missing renders: {extra['render_note']}"]
-        lines.append("")
+    lines.append("")
     if extra["bench"]:
         lines += ["## Bench (`pigfem bench`)", "", "| model | quantity | value |", "|---|---|---|"]
         lines += ["| " + " | ".join(row) + " |" for _, row in _bench_rows(extra["bench"])]
@@ -393,102 +432,3 @@ def markdown_page(runs, cases, figs, env, level, outdir: Path, extra) -> str:
     lines += ["## Environment", "", "| item | value |", "|---|---|"]
     lines += [f"| {k} | {v} |" for k, v in env.items()]
     return "\n".join(lines) + "\n"
-
-
-_CSS = """
-body{font-family:sans-serif;margin:2em;max-width:1200px;color:#222}
-table{border-collapse:collapse;font-size:13px;margin:1em 0}
-td,th{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top}
-th{background:#eee} tr.fail td{background:#fdd;color:#900;font-weight:bold}
-tr.info td{background:#fff7dd;color:#664}
-tr.pass td.v{color:#070} img{max-width:100%;border:1px solid #ddd;margin:4px}
-.badge{padding:2px 8px;border-radius:4px;color:#fff}
-.ok{background:#2a2} .bad{background:#c22}
-"""
-
-
-def _img(path: Path) -> str:
-    data = base64.b64encode(path.read_bytes()).decode()
-    return f'<img alt="{html.escape(path.stem)}" src="data:image/png;base64,{data}">'
-
-
-def _table(
-    head: Sequence[str], rows: Sequence[tuple[bool, list[str]]], rst: Collection[int] = ()
-) -> str:
-    """HTML table; the cells of the columns ``rst`` are rst text, the others verbatim."""
-    out = ["<table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>"]
-    for ok, row in rows:
-        cls = ok if isinstance(ok, str) else ("pass" if ok else "fail")
-        cells = (rst_inline_to_html(c) if i in rst else html.escape(c) for i, c in enumerate(row))
-        out.append(f'<tr class="{cls}">' + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
-    out.append("</table>")
-    return "\n".join(out)
-
-
-def html_page(runs, cases, figs, env, level, extra) -> str:
-    """The report as one self-contained HTML page."""
-    n_pass = sum(r.passed for r in runs)
-    badge = "ok" if n_pass == len(runs) else "bad"
-    parts = [
-        "<!doctype html><html><head><meta charset='utf-8'>",
-        f"<title>pigfem verification ({level})</title><style>{_CSS}</style></head><body>",
-        f"<h1>pigfem verification report ({html.escape(level)})</h1>",
-        f'<p><span class="badge {badge}">{n_pass} of {len(runs)} cases passed</span></p>',
-        "<h2>Cases at a glance</h2>",
-        _table(_GLANCE, _glance_rows(runs, cases), _GLANCE_RST),
-        f"<p>{html.escape(_LEGEND)}</p>",
-        "<h2>All results</h2>",
-        _table(_HEAD, _summary_rows(runs), _HEAD_RST),
-    ]
-    stab = _stability_rows(runs)
-    if stab:
-        parts += [
-            "<h2>Stability matrix</h2>",
-            _table(_STAB_HEAD, stab, _STAB_RST),
-        ]
-    parts.append("<h2>Cases</h2>")
-    for run in runs:
-        case = cases.get(run.case)
-        verdict = "passed" if run.passed else "FAILED"
-        color = "ok" if run.passed else "bad"
-        parts.append(
-            f'<h3 id="{html.escape(run.case)}">{html.escape(run.case)} '
-            f'<span class="badge {color}">{verdict}</span> '
-            f"<small>{run.runtime_s:.2f} s</small></h3>"
-        )
-        if case is not None:
-            parts += [
-                f"<p><i>{rst_inline_to_html(case.title)}</i></p>",
-                rst_blocks_to_html(case.description),
-                f"<p><b>Source:</b> {rst_inline_to_html(case.source)}. <b>Tolerances:</b> "
-                f"{rst_inline_to_html(case.tolerance_reason)}</p>",
-            ]
-        if run.error:
-            parts.append(f'<p style="color:#c00"><b>Error:</b> {html.escape(run.error)}</p>')
-        parts += [_img(p) for p in figs.get(run.case, []) if p.exists()]
-        notes = [r for r in run.results if r.note]
-        if notes:
-            parts.append(
-                "<ul>"
-                + "".join(
-                    f"<li>{rst_inline_to_html(r.quantity)}: {rst_inline_to_html(r.note)}</li>"
-                    for r in notes
-                )
-                + "</ul>"
-            )
-    if extra["renders"] or extra["render_note"]:
-        parts.append("<h2>Renders</h2>")
-        parts += [_img(p) for p in extra["renders"] if p.exists()]
-        if extra["render_note"]:
-            parts.append(f"<p>Missing renders: {html.escape(extra['render_note'])}</p>")
-    if extra["bench"]:
-        parts += [
-            "<h2>Bench (pigfem bench)</h2>",
-            _table(["model", "quantity", "value"], _bench_rows(extra["bench"])),
-        ]
-    parts += [
-        "<h2>Environment</h2>",
-        _table(["item", "value"], [(True, [k, v]) for k, v in env.items()]),
-        "</body></html>",
-    ]
-    return "\n".join(parts)

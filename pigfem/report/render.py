@@ -33,6 +33,37 @@ __all__ = [
 
 #: default picture size [px]
 WINDOW = (1200, 900)
+#: a title longer than this many characters is wrapped onto a second line, so that it
+#: fits the window at the title font size below
+TITLE_WIDTH = 80
+TITLE_FONT = 11
+
+
+def _scalar_bar(title: str) -> dict:
+    """A vertical colour bar at the right edge: its title above it, five labels beside it,
+    so that neither the title nor the labels overlap (a horizontal bar crowds them)."""
+    return {
+        "title": title,
+        "color": "black",
+        "vertical": True,
+        "position_x": 0.87,
+        "position_y": 0.12,
+        "width": 0.05,
+        "height": 0.7,
+        "n_labels": 5,
+        "fmt": "%.3g",
+        "title_font_size": 14,
+        "label_font_size": 13,
+    }
+
+
+def _title(pl, title: str) -> None:
+    """The title at the top edge, wrapped to :data:`TITLE_WIDTH` characters a line."""
+    import textwrap
+
+    if title:
+        text = "\n".join(textwrap.wrap(title, TITLE_WIDTH))
+        pl.add_text(text, position="upper_edge", font_size=TITLE_FONT, color="black")
 
 
 def configure_offscreen() -> None:
@@ -197,7 +228,9 @@ def draw_disk_sector(
 
     x = np.asarray(points_ref, float)
     u = np.asarray(displacement, float)
-    sector = revolve_section(x + u, triangles, np.asarray(von_mises) / 1e6, angle_deg)
+    # nodal averaging can undershoot zero; von Mises stress is never negative
+    vm = np.maximum(np.asarray(von_mises, float), 0.0) / 1e6
+    sector = revolve_section(x + u, triangles, vm, angle_deg)
     ref = revolve_section(x, triangles, None, angle_deg).extract_feature_edges(
         boundary_edges=True, feature_edges=True, manifold_edges=False, feature_angle=30
     )
@@ -207,7 +240,7 @@ def draw_disk_sector(
         scalars="value",
         cmap="viridis",
         show_edges=False,
-        scalar_bar_args={"title": "von Mises [MPa]", "color": "black"},
+        scalar_bar_args=_scalar_bar("von Mises [MPa]"),
     )
     pl.add_mesh(ref, color="gray", line_width=1, opacity=0.5)
     zmin, zmax = float(np.min(x[Z] + u[Z])), float(np.max(x[Z]))
@@ -222,8 +255,7 @@ def draw_disk_sector(
     )
     pipe = pipe.clip(normal=(0, -1, 0), origin=(0, 0, 0))
     pl.add_mesh(pipe, color="lightsteelblue", opacity=0.25)
-    if title:
-        pl.add_title(title, font_size=12, color="black")
+    _title(pl, title)
     pl.camera_position = "xz"
     pl.camera.azimuth = 20.0
     pl.camera.elevation = 25.0
@@ -252,10 +284,12 @@ def draw_profiles(curves, out, title: str = "", pipe_radius=None) -> Path:
         allz = np.concatenate([np.asarray(c)[Z] for c in curves.values()])
         line = np.array([[pipe_radius, 0, allz.min()], [pipe_radius, 0, allz.max()]])
         pl.add_mesh(pv.lines_from_points(line), color="black", line_width=2, label="pipe")
-    pl.add_legend(bcolor="white", face=None)
-    if title:
-        pl.add_title(title, font_size=12, color="black")
+    # the curves run from the clamp (upper left) down to the rim: the lower left is free
+    pl.add_legend(bcolor="white", face=None, loc="lower left", size=(0.18, 0.25))
+    _title(pl, title)
     pl.view_xz()
+    # fit the camera to the curves (a flat drawing otherwise fills a third of the window)
+    pl.camera.tight(padding=0.12, adjust_render_window=False, view="xz")
     return _save(pl, out)
 
 
@@ -287,10 +321,9 @@ def draw_surface_field(
         scalars=label,
         cmap="plasma",
         show_edges=False,
-        scalar_bar_args={"title": label, "color": "black"},
+        scalar_bar_args=_scalar_bar(label),
     )
-    if title:
-        pl.add_title(title, font_size=12, color="black")
+    _title(pl, title)
     pl.view_xy()
     return _save(pl, out)
 
@@ -314,11 +347,15 @@ def draw_beam(boundary_ref, boundary_def, out, title: str = "", factor: float = 
         line = pv.lines_from_points(xyz)
         if "cmap" in kw:
             mag = 1e6 * np.linalg.norm(dfm - ref, axis=0) / factor
-            line.point_data["|u| [um]"] = np.append(mag, mag[:1])
-            pl.add_mesh(line, scalars="|u| [um]", scalar_bar_args={"color": "black"}, **kw)
+            line.point_data["displacement [um]"] = np.append(mag, mag[:1])
+            pl.add_mesh(
+                line,
+                scalars="displacement [um]",
+                scalar_bar_args=_scalar_bar("displacement [um]"),
+                **kw,
+            )
         else:
             pl.add_mesh(line, **kw)
-    if title:
-        pl.add_title(title, font_size=12, color="black")
+    _title(pl, title)
     pl.view_xy()
     return _save(pl, out)

@@ -55,6 +55,8 @@ def _disk_data(disk="bh-53", oversize_pct=6.0, material=DEFAULT_MATERIAL, mu=0.3
         "von_mises": model.von_mises(x),
         "pipe_radius": np.array(sw.points[-1].pipe_radius),
         "fcirc": np.array(sw.points[-1].fcirc),
+        # what the title states: the disk, its oversize, material and friction
+        "label": np.array(f"{disk}, {oversize_pct:g} % oversize, {material}, mu {mu:g}"),
     }
 
 
@@ -68,7 +70,12 @@ def _shapes_data(
     d = get_disk(disk)
     model = DiskModel(d, material_from(material), TipLoad(mu))
     sw = model.sweep(list(oversizes), keep_states=True)
-    out = {"oversizes": np.array([p.oversize_pct for p in sw.points])}
+    out = {
+        "oversizes": np.array([p.oversize_pct for p in sw.points]),
+        "label": np.array(f"{disk}, {material}, mu {mu:g}"),
+        # the unloaded disk, for reference
+        "mid_0.0": model.midsurface(np.zeros_like(sw.states[0])),
+    }
     for pt, x in zip(sw.points, sw.states, strict=True):
         out[f"mid_{pt.oversize_pct:.1f}"] = model.midsurface(x)
     return out
@@ -123,15 +130,21 @@ def _draw_disk(data, out):
         data["von_mises"],
         float(data["pipe_radius"]),
         out,
-        title=f"Sealing disk bh-53 in the pipe, Fcirc = {float(data['fcirc']):.0f} N/rad",
+        title=f"Sealing disk {data['label'] if 'label' in data else 'bh-53'} in the pipe: "
+        f"Fcirc = {float(data['fcirc']):.0f} N/rad",
     )
 
 
 def _draw_shapes(data, out):
     from pigfem.report.render import draw_profiles
 
-    curves = {f"{k[4:]} %": v for k, v in data.items() if k.startswith("mid_")}
-    return draw_profiles(curves, out, title="Deformed mid-surfaces, 1-6 % oversize (FEM)")
+    curves = {
+        ("unloaded" if k == "mid_0.0" else f"{k[4:]} %"): v
+        for k, v in data.items()
+        if k.startswith("mid_")
+    }
+    what = f" of {data['label']}" if "label" in data else ""
+    return draw_profiles(curves, out, title=f"Deformed mid-surfaces{what} by oversize (FEM)")
 
 
 def _draw_hertz(data, out):
@@ -166,6 +179,7 @@ def _draw_beam(data, out):
     )
 
 
+#: the render scenes by name (what ``pigfem render`` draws)
 SCENES: dict[str, Scene] = {
     s.name: s
     for s in (
@@ -201,13 +215,69 @@ def scene_data(name: str, cache_dir: Path | None = CACHE, **params) -> dict:
     if cache_dir is not None:
         path = Path(cache_dir) / f"{name}-{_key(scene, params)}.npz"
         if path.exists():
-            with np.load(path) as z:
-                return {k: z[k] for k in z.files}
+            cached = _read_scene(path)
+            if cached is not None:
+                return cached
     data = {k: np.asarray(v) for k, v in scene.data(**params).items()}
     if path is not None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        np.savez(path, **data)
+        _write_scene(path, data)
     return data
+
+
+def _digest(data: dict) -> str:
+    """SHA-256 of the names, dtypes, shapes and bytes of a scene's arrays."""
+    h = hashlib.sha256()
+    for k in sorted(data):
+        a = np.ascontiguousarray(data[k])
+        h.update(f"{k}|{a.dtype.str}|{a.shape}|".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def _read_scene(path: Path) -> dict | None:
+    """Cached scene data, or None (one warning line) when the file is damaged: truncated,
+    empty, bit-flipped (zip CRC) or not matching its stored digest."""
+    import warnings
+
+    from pigfem.core.errors import CacheWarning
+
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            data = {k: z[k] for k in z.files}
+        stored = str(data.pop("__sha256__"))
+        if stored != _digest(data):
+            raise ValueError("its digest does not match its content")
+    except Exception as exc:  # zipfile, zlib, EOF, OS and format errors alike
+        warnings.warn(
+            f"scene cache {path.name} is damaged ({type(exc).__name__}: "
+            f"{' '.join(str(exc).split())[:120]}); it is rebuilt",
+            CacheWarning,
+            stacklevel=3,
+        )
+        return None
+    return data
+
+
+def _write_scene(path: Path, data: dict) -> None:
+    """Write scene data with its digest atomically (temporary file in the same folder,
+    then ``os.replace``); an unwritable cache is skipped with one warning line."""
+    import os
+    import tempfile
+    import warnings
+
+    from pigfem.core.errors import CacheWarning
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".tmp")
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                np.savez(fh, __sha256__=np.array(_digest(data)), **data)
+            os.replace(tmp, path)
+        finally:
+            Path(tmp).unlink(missing_ok=True)
+    except OSError as exc:
+        warnings.warn(f"scene cache {path.parent} not written: {exc}", CacheWarning, stacklevel=3)
 
 
 def render_scene(name: str, out, cache_dir: Path | None = CACHE, **params) -> Path:

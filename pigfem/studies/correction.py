@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from concurrent.futures import Executor
+from concurrent.futures import Executor, as_completed
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -23,9 +23,11 @@ from pigfem.core.inputs import DEFAULT_MATERIAL, material_from
 
 __all__ = [
     "CASES",
+    "DERIVED_FACTORS",
     "CorrectionCase",
     "CorrectionStudy",
     "correction_study",
+    "derived_factor",
     "run_case",
 ]
 
@@ -45,6 +47,21 @@ E_LINEAR, NU_LINEAR, MU = E_THESIS, NU_THESIS, 0.3
 #: a factor counts as constant when every pointwise ratio lies within this band of it:
 #: about the accuracy with which the thesis's Fig. 3.9/3.10 can be read
 CONSTANT_BAND = 0.05
+#: pigfem's own factor per disk (clamping [-], thickness [m]): the least-squares C of
+#: :func:`correction_study` with Hencky, 1-6 % oversize, the default mesh (measured with
+#: ``pigfem correction --material hencky``; the verification case ``correction_factor``
+#: checks them against its own run). The thesis used 1.45 for every disk.
+DERIVED_FACTORS = {
+    (0.5325, 0.015): 1.451,
+    (0.6228, 0.015): 1.460,
+    (0.76, 0.015): 1.256,
+    (0.5325, 0.010): 1.322,
+    (0.5325, 0.013): 1.412,
+    (0.5325, 0.020): 1.498,
+}
+#: a disk matches a :data:`DERIVED_FACTORS` entry within this (the thesis prints clamping
+#: rates to four digits and thicknesses to the millimetre)
+_MATCH = 1e-6
 
 
 @dataclass(frozen=True)
@@ -168,6 +185,48 @@ def run_case(
     )
 
 
+def derived_factor(clamping: float, thickness: float) -> float:
+    """pigfem's derived correction factor for a Baker Hughes disk of the thesis's study.
+
+    Parameters
+    ----------
+    clamping : float
+        ``rp / rs`` [-].
+    thickness : float
+        ``t`` [m].
+
+    Returns
+    -------
+    float
+        :data:`DERIVED_FACTORS` of that disk [-].
+
+    Raises
+    ------
+    InputError
+        For a disk the study did not run (run ``pigfem correction`` for it instead).
+
+    Notes
+    -----
+    Thesis Ch. 3.3 and Table 4.1: the analytical model's corrected modulus is
+    :math:`E_{fit} = C\\,E`; the thesis's :math:`C = 1.45`, pigfem's the least-squares
+    factor of its Hencky FEM over 1-6 % oversize.
+
+    Examples
+    --------
+    >>> from pigfem.studies.correction import derived_factor
+    >>> derived_factor(0.5325, 0.015), derived_factor(0.76, 0.015)
+    (1.451, 1.256)
+    """
+    for (c, t), value in DERIVED_FACTORS.items():
+        if abs(c - clamping) <= _MATCH and abs(t - thickness) <= _MATCH:
+            return value
+    known = ", ".join(f"{100 * c:.2f} % / {1000 * t:g} mm" for c, t in DERIVED_FACTORS)
+    raise InputError(
+        f"no derived correction factor for clamping {clamping:.4f}, t {thickness} m "
+        f"(known: {known}); run 'pigfem correction' for this disk and give the factor"
+    )
+
+
 def _run(args):
     return run_case(*args)
 
@@ -200,7 +259,7 @@ def correction_study(
     executor : concurrent.futures.Executor, optional
         Runs the cases in parallel (a process pool, a Dask executor); serial by default.
     progress : callable, optional
-        ``progress(case)`` after each finished case.
+        ``progress(case)`` after each finished case, in the order they finish.
 
     Notes
     -----
@@ -233,7 +292,13 @@ def correction_study(
             if progress is not None:
                 progress(results[-1])
     else:
-        results = list(executor.map(_run, jobs))
+        futures = {executor.submit(_run, j): i for i, j in enumerate(jobs)}
+        done: dict[int, CorrectionCase] = {}
+        for fut in as_completed(futures):
+            done[futures[fut]] = fut.result()
+            if progress is not None:
+                progress(done[futures[fut]])
+        results = [done[i] for i in range(len(jobs))]
     fem = np.concatenate([np.asarray(c.fcirc_fem) for c in results])
     an = np.concatenate([np.asarray(c.fcirc_analytical) for c in results])
     if fem.size == 0:

@@ -7,8 +7,8 @@ __all__, __getattr__, __dir__ = lazy_exports(
     __name__,
     {
         "SweepResult": "run",
-        "dask_executor": "run",
-        "process_pool": "run",
+        "dask_executor": "executors",
+        "process_pool": "executors",
         "run_sweep": "run",
         "SweepSpec": "spec",
         "load_spec": "spec",

@@ -15,7 +15,13 @@ from dataclasses import dataclass, field
 
 from pigfem.core.constants import NU_THESIS
 from pigfem.core.errors import InputError, PigfemError
-from pigfem.core.inputs import DEFAULT_MATERIAL, MATERIAL_ALIASES, MATERIALS, material_name
+from pigfem.core.inputs import (
+    DEFAULT_MATERIAL,
+    MATERIAL_ALIASES,
+    MATERIALS,
+    check_mu,
+    material_name,
+)
 from pigfem.core.materials import MR_RATIO
 
 __all__ = [
@@ -32,6 +38,8 @@ __all__ = [
 ]
 
 _TYPES = {float: "number", int: "integer", bool: "boolean", str: "string"}
+#: parameters that are Coulomb friction coefficients (range: pigfem.core.inputs.MU_MAX)
+_FRICTION = ("mu", "mu_dry", "wall_mu")
 
 # ---------------------------------------------------------------- shared parameter groups
 _CODES = {"f": float, "i": int, "b": bool, "s": str}
@@ -366,6 +374,8 @@ class Model:
             out[name] = None if v is None else _check_type(name, v, typ)
             if name in self.choices and v is not None and v not in self.choices[name]:
                 raise InputError(f"{name} must be one of {self.choices[name]}, got {v!r}")
+            if name in _FRICTION and v is not None:
+                check_mu(v, name)  # the one physical range, before any point runs
             if name == "material" and v in MATERIAL_ALIASES:
                 material_name(v)  # the deprecation message; the value stays for resume keys
         for group in self.requires:
@@ -402,6 +412,7 @@ _FEM_CHOICES = {
 }
 _GEOMETRY = ("disk", "rs")
 
+#: the sweepable models by spec name (analytical, pig, ehl, fem-tip, fem-contact)
 MODELS: dict[str, Model] = {
     m.name: m
     for m in (
@@ -478,6 +489,8 @@ MODELS: dict[str, Model] = {
 
 def get_model(name: str) -> Model:
     """The registered :class:`Model` called ``name`` (InputError if unknown)."""
+    if not isinstance(name, str):
+        raise InputError(f"model must be a name (one of {', '.join(MODELS)}), got {name!r}")
     try:
         return MODELS[name]
     except KeyError:

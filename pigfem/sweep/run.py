@@ -49,7 +49,11 @@ the output holds ``key``, every parameter of the model (defaults filled in, blan
 unset), the model's outputs, ``status`` (``ok`` or the error type), ``error`` and
 ``runtime_s`` [s]. A ``.parquet`` output needs pyarrow; its rows are streamed to the CSV
 journal ``FILE.parquet.journal.csv`` (the resume record) and the Parquet file is written
-from it when the sweep ends.
+from it when the sweep ends. An output file that is not this model's sweep file (a foreign
+CSV, a Parquet file without its journal) is refused and left as it is; while a sweep
+writes its file it holds a lock on it, so a second sweep on the same file stops at once
+(:mod:`pigfem.sweep.store`). A sweep has at most
+:data:`~pigfem.sweep.spec.MAX_POINTS` design points.
 """
 
 from __future__ import annotations
@@ -60,12 +64,13 @@ import sys
 import time
 from collections.abc import Callable, Mapping
 from concurrent import futures as cf
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
 from pigfem.core.errors import InputError, PigfemError
-from pigfem.core.threads import THREAD_VARS, single_threaded_children
+from pigfem.core.inputs import NONNEGATIVE_RESULTS
+from pigfem.core.threads import single_threaded_children
+from pigfem.sweep.executors import dask_executor, process_pool
 from pigfem.sweep.plot import plot_sweep
 from pigfem.sweep.spec import load_spec, parse_spec
 from pigfem.sweep.store import CsvStore, columns_of, write_parquet
@@ -88,10 +93,6 @@ __all__ = [
 ERROR_CHARS = 500
 #: points kept submitted per worker: enough to keep workers busy, few enough to stop fast
 IN_FLIGHT_PER_WORKER = 2
-#: how often a pool worker checks that its parent process is alive [s]
-ORPHAN_POLL = 1.0
-#: seconds to wait for a Dask scheduler before giving up
-CONNECT_TIMEOUT = 20
 
 
 # ---------------------------------------------------------------- workers
@@ -102,6 +103,14 @@ def _result(outputs, runtime_s) -> dict:
         bad = [k for k, v in outputs.items() if isinstance(v, float) and not math.isfinite(v)]
         if bad:
             outputs = PigfemError(f"non-finite output(s) {bad}")
+        else:
+            neg = [
+                k
+                for k, v in outputs.items()
+                if k in NONNEGATIVE_RESULTS and isinstance(v, (int, float)) and v < 0
+            ]
+            if neg:
+                outputs = PigfemError(f"output(s) {neg} negative, not of their physical sign")
     if isinstance(outputs, BaseException):
         kind, msg = type(outputs).__name__, str(outputs) or repr(outputs)
         return {"outputs": {}, "status": kind, "error": msg, "runtime_s": runtime_s}
@@ -136,85 +145,6 @@ def run_task(fn: Callable, batch_fn: Callable | None, params: list) -> list[dict
     except Exception as exc:
         pairs = [(exc, (time.perf_counter() - t0) / len(params))] * len(params)
     return [_result(out, rt) for out, rt in pairs]
-
-
-def _init_worker() -> None:
-    import threading
-
-    for var in THREAD_VARS:
-        os.environ[var] = "1"
-    parent = os.getppid()
-
-    def watch() -> None:
-        # a pool whose parent was killed (not interrupted) would otherwise wait forever
-        while os.getppid() == parent:
-            time.sleep(ORPHAN_POLL)
-        os._exit(1)
-
-    threading.Thread(target=watch, daemon=True, name="pigfem-orphan-watch").start()
-
-
-def process_pool(workers: int | None = None) -> cf.ProcessPoolExecutor:
-    """A ``ProcessPoolExecutor`` with the ``spawn`` start method (no fork of BLAS threads or
-    gmsh state) and one BLAS thread per worker.
-
-    Parameters
-    ----------
-    workers : int, optional
-        Worker processes (default: ``os.cpu_count()``).
-    """
-    import multiprocessing
-
-    if workers is not None and workers < 1:
-        raise InputError(f"workers must be >= 1, got {workers}")
-    return cf.ProcessPoolExecutor(
-        max_workers=workers or os.cpu_count() or 1,
-        mp_context=multiprocessing.get_context("spawn"),
-        initializer=_init_worker,
-    )
-
-
-@contextmanager
-def dask_executor(scheduler: str | None = None, local_workers: int | None = None):
-    """A Dask ``ClientExecutor`` and its thread count, as a context manager.
-
-    Parameters
-    ----------
-    scheduler : str, optional
-        Address of a running scheduler, ``tcp://HOST:PORT``.
-    local_workers : int, optional
-        Start a ``LocalCluster`` of this many single-threaded worker processes instead.
-
-    Yields
-    ------
-    (concurrent.futures.Executor, int)
-        The executor (``pure=False``: every submission runs) and the cluster's threads.
-    """
-    try:
-        from distributed import Client, LocalCluster
-    except ImportError:
-        raise InputError("a Dask run needs the dask extra: pip install 'pigfem[dask]'") from None
-    if (scheduler is None) == (local_workers is None):
-        raise InputError("give exactly one of a scheduler address and a local worker count")
-    cluster = None
-    if local_workers is not None:
-        if local_workers < 1:
-            raise InputError(f"local Dask workers must be >= 1, got {local_workers}")
-        with single_threaded_children():
-            cluster = LocalCluster(
-                n_workers=local_workers, threads_per_worker=1, dashboard_address=None
-            )
-    try:
-        try:
-            client = Client(cluster if cluster is not None else scheduler, timeout=CONNECT_TIMEOUT)
-        except OSError as exc:
-            raise InputError(f"cannot reach the Dask scheduler {scheduler}: {exc}") from None
-        with client:
-            threads = sum(client.nthreads().values()) or 1
-            yield client.get_executor(pure=False), threads
-    finally:
-        if cluster is not None:
-            cluster.close()
 
 
 # ---------------------------------------------------------------- the sweep
@@ -342,12 +272,20 @@ def run_sweep(
     if path.suffix not in (".csv", ".parquet"):
         raise InputError(f"output file must end in .csv or .parquet, got {path}")
     parquet = path.suffix == ".parquet"
+    journal = path.with_name(path.name + ".journal.csv") if parquet else path
+    if parquet and path.exists() and not journal.exists():
+        raise InputError(
+            f"{path} exists without the sweep journal {journal.name} beside it (not a sweep "
+            "file, or its journal was removed); pigfem leaves it as it is: give another "
+            "output file or remove it"
+        )
+    if path.is_dir():
+        raise InputError(f"the sweep output {path} is a folder; give a file name")
     if parquet:
         try:
             import pyarrow  # noqa: F401
         except ImportError:
             raise InputError("a .parquet output needs pyarrow; use a .csv file") from None
-    journal = path.with_name(path.name + ".journal.csv") if parquet else path
     points = dict(spec.points_list())  # a point listed twice runs once
     cols, types = columns_of(model)
     store = CsvStore(journal, cols, types)
@@ -380,13 +318,14 @@ def run_sweep(
                 bar.close()
                 if own:
                     ex.shutdown(wait=True, cancel_futures=True)
+        rows = [store.rows[k] for k in points]
+        if parquet:
+            # this sweep's points in spec order, then the other rows the journal holds; written
+            # under the journal's lock, so two sweeps never interleave their Parquet files
+            others = [r for k, r in store.rows.items() if k not in points]
+            write_parquet(path, rows + others, cols)
     finally:
         store.close()
-    rows = [store.rows[k] for k in points]
-    if parquet:
-        # this sweep's points in spec order, then the other rows the journal holds
-        others = [r for k, r in store.rows.items() if k not in points]
-        write_parquet(path, rows + others, cols)
     return SweepResult(
         model=model.name,
         out=path,

@@ -25,6 +25,9 @@ __all__ = ["KEY_LENGTH", "SweepSpec", "load_spec", "parse_spec", "point_key"]
 KEY_LENGTH = 16
 #: grid axes given as ``{start, stop, num}`` may not ask for more points than this
 MAX_AXIS_POINTS = 100_000
+#: design points of one sweep at most: each costs about 2 kB of memory before it runs and
+#: a millisecond (analytical) to seconds (FEM) of work; a larger study is split in specs
+MAX_POINTS = 100_000
 
 
 def point_key(model: str, params: Mapping) -> str:
@@ -205,6 +208,8 @@ def parse_spec(data: Mapping, base: Path | None = None) -> SweepSpec:
     bad = sorted(set(output) - {"file"})
     if bad:
         raise InputError(f"unknown [output] key(s) {bad}{where}; allowed: ['file']")
+    if "file" in output and not isinstance(output["file"], str):
+        raise InputError(f"[output] file must be a file name, got {output['file']!r}{where}")
     out = Path(output["file"]) if "file" in output else None
     if out is not None and out.suffix not in (".csv", ".parquet"):
         raise InputError(f"output file must end in .csv or .parquet, got {out}")
@@ -212,6 +217,19 @@ def parse_spec(data: Mapping, base: Path | None = None) -> SweepSpec:
     bad = sorted(set(plot) - {"x", "y", "z"})
     if bad:
         raise InputError(f"unknown [plot] key(s) {bad}{where}; allowed: x, y, z")
+    for k, v in plot.items():
+        if not isinstance(v, str):
+            raise InputError(f"[plot] {k} must be a parameter or output name, got {v!r}{where}")
+    if not isinstance(data.get("description", ""), str):
+        raise InputError(f"description must be a string{where}")
+    n_points = math.prod(len(v) for v in grid.values()) * max(1, len(points))
+    if n_points > MAX_POINTS:
+        sizes = " x ".join(str(len(v)) for v in grid.values())
+        raise InputError(
+            f"the sweep has {n_points:.3g} design points ({sizes} grid"
+            f"{f' x {len(points)} points' if points else ''}), more than {MAX_POINTS:,}; "
+            f"split it into smaller sweeps{where}"
+        )
     spec = SweepSpec(
         model=model,
         fixed=dict(fixed),
@@ -250,9 +268,15 @@ def load_spec(path) -> SweepSpec:
     """Read and validate a TOML sweep spec (InputError on a missing file or bad TOML)."""
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise InputError(f"sweep spec {path} not found") from None
+    except IsADirectoryError:
+        raise InputError(f"sweep spec {path} is a folder, not a TOML file") from None
+    except UnicodeDecodeError:
+        raise InputError(f"sweep spec {path} is not a text (TOML) file") from None
+    except OSError as exc:
+        raise InputError(f"cannot read the sweep spec {path}: {exc.strerror}") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"sweep spec {path} is not valid TOML: {exc}") from None
     return parse_spec(data, path)

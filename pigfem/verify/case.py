@@ -189,10 +189,12 @@ class StabilityEntry:
         return self.outcome in ("converged", "named error")
 
     def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dictionary (NaN and inf become None)."""
         return {k: _json_number(v) for k, v in asdict(self).items()}
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> StabilityEntry:
+        """Inverse of :meth:`to_dict`."""
         return cls(**d)
 
 
@@ -277,11 +279,12 @@ class CaseRun:
         return (
             self.error is None
             and len(checks) > 0
-            and all(r.passed for r in checks)
+            and all(r.passed and math.isfinite(r.error) for r in checks)
             and all(s.ok for s in self.stability)
         )
 
     def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dictionary of the run, its results and stability entries."""
         return {
             "case": self.case,
             "level": self.level,

@@ -17,7 +17,7 @@ from pathlib import Path
 from pigfem.core.errors import InputError
 from pigfem.verify.case import Case
 
-__all__ = ["CASES_PACKAGE", "discover", "get_case", "source_digest"]
+__all__ = ["CASES_PACKAGE", "broken_case", "discover", "get_case", "source_digest"]
 
 #: the installed package that holds the verification cases (the ``verification/`` folder)
 CASES_PACKAGE = "pigfem_verification"
@@ -47,11 +47,40 @@ def discover(package: str = CASES_PACKAGE) -> dict[str, Case]:
     for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda m: m.name):
         if info.name.startswith("_"):
             continue
-        mod = importlib.import_module(f"{package}.{info.name}")
+        try:
+            mod = importlib.import_module(f"{package}.{info.name}")
+        except Exception as exc:  # one broken module is one red row, not a dead command
+            cases[info.name] = broken_case(info.name, exc)
+            continue
         case = getattr(mod, "CASE", None)
         if isinstance(case, Case):
             cases[case.name] = case
     return cases
+
+
+def broken_case(name: str, exc: BaseException) -> Case:
+    """A stand-in :class:`Case` for a case module that fails to import: running it gives a
+    failed run whose error is the import error, so the other cases still run.
+
+    Parameters
+    ----------
+    name : str
+        Module name of the case.
+    exc : Exception
+        What importing it raised.
+
+    Examples
+    --------
+    >>> run = broken_case("demo", ImportError("no module named 'x'")).run("quick")
+    >>> run.passed, run.error
+    (False, "InputError: the case module does not import: ImportError: no module named 'x'")
+    """
+    why = f"the case module does not import: {type(exc).__name__}: {exc}"
+
+    def compute(level: str):
+        raise InputError(why)
+
+    return Case(name, f"{name} (does not import)", "-", why, "-", compute)
 
 
 def get_case(name: str, package: str = CASES_PACKAGE) -> Case:
@@ -70,13 +99,17 @@ def get_case(name: str, package: str = CASES_PACKAGE) -> Case:
     >>> get_case("shore_table_b1").name
     'shore_table_b1'
     """
+    if not name or not all(part.isidentifier() for part in name.split(".")) or "." in name:
+        raise InputError(f"unknown verification case {name!r} (a case is a module name)")
     try:
         mod = importlib.import_module(f"{package}.{name}")
     except ModuleNotFoundError as exc:
         if exc.name == f"{package}.{name}":
             known = ", ".join(sorted(discover(package)))
             raise InputError(f"unknown verification case {name!r} (known: {known})") from None
-        raise
+        return broken_case(name, exc)
+    except Exception as exc:  # the module exists but breaks on import: a red row
+        return broken_case(name, exc)
     case = getattr(mod, "CASE", None)
     if not isinstance(case, Case):
         raise InputError(f"verification module {name!r} defines no CASE")

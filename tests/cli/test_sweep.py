@@ -46,3 +46,19 @@ def test_cli_bad_spec_and_list(tmp_path, capsys):
     assert main(["sweep", "--list-models", "--json"]) == 0
     models = json.loads(capsys.readouterr().out)["models"]
     assert set(models) == set(MODELS)
+
+
+def test_cli_never_touches_a_foreign_output_file(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text(
+        'model = "analytical"\n[fixed]\ndisk = "bh-53"\nmu = 0.3\n[grid]\noversize_pct = [1.0]\n'
+    )
+    for name, content in (("my_results.csv", b"a,b\n1,2\n3,4"), ("t.parquet", b"PAR1xxPAR1")):
+        out = tmp_path / name
+        out.write_bytes(content)
+        assert (
+            main(["sweep", str(path), "--out", str(out), "--no-progress", "--workers", "1"]) == 2
+        )
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "leaves it as it is" in err[0]
+        assert out.read_bytes() == content

@@ -14,7 +14,7 @@ import pytest
 pytest.importorskip("gmsh")
 skfem = pytest.importorskip("skfem")
 
-from pigfem.core.errors import GeometryError, InputError  # noqa: E402
+from pigfem.core.errors import CacheWarning, GeometryError, InputError  # noqa: E402
 from pigfem.core.sealing_disk import get_disk  # noqa: E402
 from pigfem.mesh import geometry as pm  # noqa: E402
 
@@ -185,7 +185,8 @@ def test_cache_hit_same_mesh_and_keys(cache):
     assert not off.info.cache_hit
     # a corrupt entry is rebuilt, not fatal
     (cache / f"disk-{a.info.key}.npz").write_bytes(b"not a zip")
-    again = pm.disk_mesh(d, size=0.004, refine=1)
+    with pytest.warns(CacheWarning, match="damaged"):
+        again = pm.disk_mesh(d, size=0.004, refine=1)
     assert not again.info.cache_hit and np.array_equal(again.mesh.t, a.mesh.t)
 
 

@@ -73,7 +73,8 @@ def test_speed_falls_with_bypass_and_stuck_limit():
 
 def test_bypass_extremes_are_finite():
     D = design().pipe_diameter
-    tiny = pig_balance(design(d=1e-7 * D), mu=0.3, mixture_velocity=3.0)
+    # a smooth bore: a 1 um roughness is beyond the Moody chart in a bore this narrow
+    tiny = pig_balance(design(d=1e-7 * D, roughness=0.0), mu=0.3, mixture_velocity=3.0)
     assert tiny.pig_velocity == pytest.approx(3.0, rel=1e-12) and not tiny.stuck
     tube = pig_balance(design(d=D), mu=0.3, mixture_velocity=3.0)
     assert tube.stuck and tube.pig_velocity == 0.0 and tube.dp_pig > 0

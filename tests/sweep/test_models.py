@@ -2,6 +2,9 @@
 
 from concurrent.futures import ThreadPoolExecutor
 
+import pytest
+
+from pigfem.core.errors import InputError
 from pigfem.sweep.run import run_sweep
 from pigfem.sweep.spec import parse_spec
 
@@ -14,14 +17,39 @@ def test_fem_contact_bad_point_is_recorded(tmp_path):
     s = parse_spec(
         {
             "model": "fem-contact",
-            "fixed": {"disk": "bh-53", "mu": -1.0},
-            "grid": {"oversize_pct": [1]},
+            "fixed": {"disk": "bh-53", "mu": 0.3},
+            "grid": {"oversize_pct": [90.0]},
         }
     )
     with threads() as ex:
         res = run_sweep(s, executor=ex, out=tmp_path / "f.csv", progress=False)
-    assert res.rows[0]["status"] == "InputError"
-    assert "mu" in res.rows[0]["error"]
+    assert res.rows[0]["status"] == "GeometryError"
+    assert "spacer" in res.rows[0]["error"]
+
+
+@pytest.mark.parametrize("mu", [-1.0, 50.0, 1e300])
+def test_friction_outside_its_physical_range_is_refused_before_running(mu):
+    with pytest.raises(InputError, match=r"friction coefficient\) must lie in \[0, 2\]"):
+        parse_spec(
+            {
+                "model": "fem-contact",
+                "fixed": {"disk": "bh-53", "mu": mu},
+                "grid": {"oversize_pct": [1]},
+            }
+        )
+
+
+def test_a_tensile_wall_force_is_a_failed_point_not_a_result(tmp_path):
+    s = parse_spec(
+        {
+            "model": "analytical",
+            "fixed": {"disk": "bh-53", "mu": 0.9, "dp": -1e5},
+            "grid": {"oversize_pct": [2.0]},
+        }
+    )
+    with threads() as ex:
+        res = run_sweep(s, executor=ex, out=tmp_path / "a.csv", progress=False)
+    assert res.rows[0]["status"] == "NotCompressiveError" and res.rows[0]["fwall"] is None
 
 
 def test_ehl_and_pig_points(tmp_path):

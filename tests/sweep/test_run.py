@@ -195,3 +195,21 @@ def test_fem_tip_sweep_on_pool_and_dask(tmp_path):
     assert np.allclose(
         [r["fcirc"] for r in c.rows], [r["fcirc"] for r in a.rows], rtol=PATH_TOL, atol=0
     )
+
+
+def test_a_scheduler_that_never_answers_is_given_up(monkeypatch):
+    import threading
+
+    from pigfem.core.errors import InputError
+    from pigfem.sweep import executors
+
+    monkeypatch.setattr(executors, "CONNECT_TIMEOUT", 0.1)
+    monkeypatch.setattr(executors, "CONNECT_GRACE", 0.1)
+    never = threading.Event()
+
+    def hangs(address, timeout):  # a server that accepts TCP but never speaks Dask
+        never.wait(5.0)
+
+    with pytest.raises(InputError, match="did not answer within"):
+        executors._connect(hangs, "tcp://127.0.0.1:1")
+    never.set()

@@ -89,3 +89,38 @@ def test_load_spec_errors(tmp_path):
 def test_example_specs_parse(name):
     s = load_spec(EXAMPLES / name)
     assert len(s.points_list()) >= 16
+
+
+@pytest.mark.parametrize(
+    "change",
+    [
+        {"model": ["analytical"]},
+        {"plot": {"x": ["oversize_pct"]}},
+        {"output": {"file": 5}},
+        {"description": 5},
+        {"fixed": {**BASE["fixed"], "disk": 5}},
+        {"fixed": {**BASE["fixed"], "mu": 50.0}},
+    ],
+    ids=["model-list", "plot-list", "file-number", "description", "disk-number", "mu-50"],
+)
+def test_wrong_types_are_input_errors(change):
+    with pytest.raises(InputError):
+        parse_spec({**BASE, **change})
+
+
+def test_a_grid_too_large_in_total_is_refused_with_its_size():
+    axis = {"start": 1.0, "stop": 2.0, "num": 1000}
+    grid = {"oversize_pct": axis, "E": {**axis, "start": 1e6, "stop": 2e7}, "nu": axis}
+    with pytest.raises(InputError, match=r"1e\+09 design points \(1000 x 1000 x 1000"):
+        parse_spec({**BASE, "grid": grid, "fixed": {"disk": "bh-53", "mu": 0.3}})
+
+
+@pytest.mark.parametrize("content", [b"\x89PNG\r\n\x1a\n\xff\xfe", None], ids=["binary", "dir"])
+def test_unreadable_spec_files_are_input_errors(tmp_path, content):
+    path = tmp_path / "spec.toml"
+    if content is None:
+        path.mkdir()
+    else:
+        path.write_bytes(content)
+    with pytest.raises(InputError, match="spec"):
+        load_spec(path)

@@ -35,8 +35,9 @@ class PipeContact:
     mu: float = 0.3
 
     def __post_init__(self):
-        if not np.isfinite(self.mu) or self.mu < 0:
-            raise InputError(f"mu must be finite and >= 0, got {self.mu}")
+        from pigfem.core.inputs import check_mu
+
+        check_mu(self.mu)  # the one physical range of every front end
 
 
 class PipeContactModel(DiskFEM):

@@ -67,8 +67,9 @@ class TipLoad:
     corner_fraction: float = 0.3
 
     def __post_init__(self):
-        if not np.isfinite(self.mu) or self.mu < 0:
-            raise InputError(f"mu must be finite and >= 0, got {self.mu}")
+        from pigfem.core.inputs import check_mu
+
+        check_mu(self.mu)  # the one physical range of every front end
         if self.patch not in ("rim", "corner"):
             raise InputError(f"patch must be 'rim' or 'corner', got {self.patch!r}")
         if not 0 < self.corner_fraction <= 1:
