@@ -16,7 +16,6 @@ to one dense system solved by LAPACK (``getrf``/``getrs``).
 
 from __future__ import annotations
 
-import os
 import warnings
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -36,6 +35,7 @@ from pigfem.bem.quadrature import (
     pair_rule,
 )
 from pigfem.core.errors import GeometryError, InputError
+from pigfem.core.threads import thread_budget
 
 __all__ = [
     "BemMatrices",
@@ -51,16 +51,6 @@ __all__ = [
 _BLOCK_POINTS = 2**17
 #: reciprocal condition number below which the system is refused as singular
 RCOND_MIN = 1e-14
-
-
-def _assembly_threads() -> int:
-    """Threads of the block assembly: the BLAS thread budget of this process (one in a
-    worker of the verification or sweep pools, which pin it), else the cores."""
-    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-        val = os.environ.get(var, "")
-        if val.isdigit() and int(val) > 0:
-            return int(val)
-    return os.cpu_count() or 1
 
 
 def shear_modulus(E: float, nu: float) -> float:
@@ -255,7 +245,7 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
             target[rows] = glob.transpose(1, 2, 0, 3)
 
     starts = range(0, n_nodes, block)
-    workers = min(_assembly_threads(), len(starts))
+    workers = min(thread_budget(), len(starts))
     if workers > 1:
         # numpy releases the GIL in its array loops: the blocks write disjoint rows of G, H
         with ThreadPoolExecutor(workers) as pool:

@@ -12,7 +12,7 @@ import os
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-__all__ = ["THREAD_VARS", "single_threaded_children"]
+__all__ = ["THREAD_VARS", "single_threaded_children", "thread_budget"]
 
 #: the thread-count variables of OpenMP, OpenBLAS, MKL and numexpr
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
@@ -42,3 +42,22 @@ def single_threaded_children() -> Iterator[None]:
                 os.environ.pop(v, None)
             else:
                 os.environ[v] = val
+
+
+def thread_budget() -> int:
+    """Threads this process may use for its own array work: the BLAS thread count it was
+    started with (one in a worker of the verification and sweep pools, which pin it), else
+    the number of cores.
+
+    Examples
+    --------
+    >>> import os
+    >>> with single_threaded_children():
+    ...     thread_budget()
+    1
+    """
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        val = os.environ.get(var, "")
+        if val.isdigit() and int(val) > 0:
+            return int(val)
+    return os.cpu_count() or 1
