@@ -119,6 +119,40 @@ def _beam_data(nodes=200, scale=0.08):
     }
 
 
+def _mode_data(disk="bh-53", material=DEFAULT_MATERIAL, mu=0.3, max_oversize_pct=1.0):
+    """The critical mode of the free-rim tip-loaded disk (harmonic stability scan)."""
+    from pigfem.core.inputs import material_from
+    from pigfem.core.sealing_disk import get_disk
+    from pigfem.fem.buckling import disk_buckling
+    from pigfem.fem.disk.tip import DiskModel, TipLoad
+
+    d = get_disk(disk)
+    model = DiskModel(d, material_from(material), TipLoad(mu))
+    res = disk_buckling(model, max_oversize_pct, step_pct=max_oversize_pct / 4)
+    if res.buckling_oversize_pct is None or res.mode is None:
+        raise InputError(
+            f"{disk} does not buckle up to {max_oversize_pct:g} % oversize: no mode to render"
+        )
+    sw = model.sweep([res.buckling_oversize_pct], keep_states=True)
+    nd, nv = model.problem.ndofs, model.problem.mesh.p.shape[1]
+    mode = np.asarray(res.mode, float)
+    rz = model.vertex_displacement(mode[:nd])
+    # skfem numbers the vertex DOFs of a P2 field first: U_t at the vertices
+    ut = mode[nd : nd + nv]
+    # the largest mode displacement shown as half the disk's thickness: visible waves
+    scale = 0.5 * d.t / max(float(np.max(np.abs(np.concatenate([rz.ravel(), ut])))), 1e-300)
+    return {
+        "points": model.problem.mesh.p,
+        "triangles": model.problem.mesh.t,
+        "state": model.vertex_displacement(sw.states[-1]),
+        "mode_rz": scale * rz,
+        "mode_t": scale * ut,
+        "n": np.array(res.n),
+        "oversize_pct": np.array(res.buckling_oversize_pct),
+        "label": np.array(f"{disk}, {material}, mu {mu:g}"),
+    }
+
+
 # ---------------------------------------------------------------- draw functions
 def _draw_disk(data, out):
     from pigfem.report.render import draw_disk_sector
@@ -132,6 +166,23 @@ def _draw_disk(data, out):
         out,
         title=f"Sealing disk {data['label'] if 'label' in data else 'bh-53'} in the pipe: "
         f"Fcirc = {float(data['fcirc']):.0f} N/rad",
+    )
+
+
+def _draw_mode(data, out):
+    from pigfem.report.render import draw_mode
+
+    n = int(data["n"])
+    return draw_mode(
+        data["points"],
+        data["state"],
+        data["mode_rz"],
+        data["mode_t"],
+        data["triangles"],
+        n,
+        out,
+        title=f"Buckling mode of {data['label']} (free rim, rim load): n = {n} waves at "
+        f"{float(data['oversize_pct']):.3g} % oversize (amplitude scaled)",
     )
 
 
@@ -194,6 +245,12 @@ SCENES: dict[str, Scene] = {
             "hertz", "Hertz contact zone with the contact-normal stress", _hertz_data, _draw_hertz
         ),
         Scene("bem-beam", "BEM cantilever deformed boundary", _beam_data, _draw_beam),
+        Scene(
+            "buckling-mode",
+            "critical buckling mode of the free-rim disk, revolved with its n waves",
+            _mode_data,
+            _draw_mode,
+        ),
     )
 }
 

@@ -61,7 +61,7 @@ def test_scene_data_loads_only_what_it_needs(tmp_path):
 
 
 @pytest.mark.render
-@pytest.mark.parametrize("name", ["disk", "oversize-shapes", "hertz", "bem-beam"])
+@pytest.mark.parametrize("name", ["disk", "oversize-shapes", "hertz", "bem-beam", "buckling-mode"])
 def test_scene_renders_are_real_pictures(name, tmp_path, can_render):
     from pigfem.report.scenes import render_scene
 
