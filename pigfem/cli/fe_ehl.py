@@ -36,8 +36,10 @@ def _film_flags(p, *, eta: float, sigma: float, Ks: float, mu_dry: float) -> Non
     p.add_argument(
         "--speed",
         type=positive("--speed", MAX_SPEED),
+        nargs="+",
         required=True,
-        help="sliding (pig) speed [m/s]",
+        metavar="U",
+        help="sliding (pig) speed [m/s]; several: a Stribeck curve by one continuation",
     )
     p.add_argument(
         "--viscosity",
@@ -119,6 +121,13 @@ def _progress(args, label):
     return report
 
 
+def _fluid_share(q) -> float:
+    """The share of the load the film carries [-] (a disk record has it, a cylinder's has
+    the fluid load)."""
+    share = getattr(q, "fluid_share", None)
+    return share if share is not None else q.fluid_load / q.load
+
+
 def run_fe_ehl(args) -> int:
     t0 = time.perf_counter()
     if args.model == "cylinder":
@@ -136,7 +145,8 @@ def run_fe_ehl(args) -> int:
             refine=args.refine,
         )
         report = _progress(args, f"fe-ehl cylinder: {model.dofs} DOFs ...")
-        (r,) = model.run([args.speed], progress=report)
+        results = model.run(sorted(args.speed), progress=report)
+        r = results[-1]
         payload = r.summary()
         payload.update(inputs={"radius": args.radius, "E": args.E, "nu": args.nu})
         rows = [["h_min [m]", r.h_min], ["h_central [m]", r.h_central], ["mu [-]", r.mu]]
@@ -160,7 +170,7 @@ def run_fe_ehl(args) -> int:
             size=args.size,
         )
         report = _progress(args, f"fe-ehl disk: {model.dofs} DOFs, dry contact first ...")
-        results = model.run([args.speed], progress=report)
+        results = model.run(sorted(args.speed), progress=report)
         r = results[-1]
         payload = r.summary()
         payload.update(oversize_pct=args.oversize, material=args.material)
@@ -168,5 +178,14 @@ def run_fe_ehl(args) -> int:
         rows += [["ffriction [N/m]", r.ffriction], ["h_min [m]", r.h_min]]
         rows += [["contact_length [m]", r.contact_length], ["iterations", r.iterations]]
     payload["runtime_s"] = time.perf_counter() - t0
-    emit(args, payload, lambda: format_table(["quantity", "value"], rows))
+    if len(results) == 1:
+        emit(args, payload, lambda: format_table(["quantity", "value"], rows))
+        return 0
+    # a Stribeck curve: every speed's record, the top-level keys those of the fastest
+    payload["curve"] = [
+        {k: v for k, v in q.summary().items() if k not in ("z", "h", "p")} for q in results
+    ]
+    head = ["speed [m/s]", "mu [-]", "fwall [N/m]", "h_min [m]", "fluid share", "iterations"]
+    table = [[q.speed, q.mu, q.load, q.h_min, _fluid_share(q), q.iterations] for q in results]
+    emit(args, payload, lambda: format_table(head, table))
     return 0

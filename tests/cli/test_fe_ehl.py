@@ -37,3 +37,13 @@ def test_cli_fe_ehl_bad_input_exits_2(capsys):
     with pytest.raises(SystemExit) as exc:
         main([*argv, "--speed", "-1"])
     assert exc.value.code == 2
+
+
+def test_cli_fe_ehl_several_speeds_is_one_stribeck_curve(capsys):
+    argv = ["fe-ehl", "disk", "--disk", "bh-53", "--oversize", "3", "--speed", "1", "0.01"]
+    argv += ["--size", "0.0075", "--json", "--no-progress"]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    # the speeds run upward from the dry state; the top-level record is the fastest one
+    assert [c["speed"] for c in out["curve"]] == [0.01, 1.0]
+    assert out["speed"] == 1.0 and out["mu"] == out["curve"][-1]["mu"]
