@@ -73,9 +73,13 @@ def add_pig(sub) -> None:
     fric.add_argument("--mu", type=mu_value(), help="fixed friction coefficient [-]")
     fric.add_argument(
         "--ehl",
-        action="store_true",
-        help="friction from the EHL model at the pig speed (needs "
-        "--mixture-velocity; lubricant viscosity --viscosity)",
+        nargs="?",
+        const="winkler",
+        default=None,
+        choices=("winkler", "fe"),
+        help="friction at the pig speed (needs --mixture-velocity; lubricant viscosity "
+        "--viscosity) from the Winkler-EHL model (--ehl, --ehl winkler) or from the "
+        "lubricated FE disk in the pipe (--ehl fe, seconds per pig-speed iteration)",
     )
     p.add_argument(
         "--E",
@@ -145,7 +149,7 @@ def run_pig(args) -> int:
         nu=args.nu,
         correction=cor,
         mu=args.mu,
-        ehl=args.ehl,
+        ehl=args.ehl or False,
         mixture_velocity=args.mixture_velocity,
         density=args.density,
         viscosity=args.viscosity,
@@ -164,7 +168,13 @@ def run_pig(args) -> int:
         E=E,
         E_source=used.pop("E_source"),
         nu=float(args.nu),
-        mu=float(args.mu) if args.mu is not None else "EHL at the pig speed (thesis Ch. 5)",
+        mu=float(args.mu)
+        if args.mu is not None
+        else (
+            "lubricated FE disk at the pig speed (Hencky, 12.25 MPa)"
+            if args.ehl == "fe"
+            else "Winkler-EHL at the pig speed (thesis Ch. 5)"
+        ),
         load=f"{args.disks} sealing disks, force balance (thesis Ch. 8)",
         oversize_definition=OVERSIZE_DEFINITIONS["analytical"],
         correction=used,

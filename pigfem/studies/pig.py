@@ -18,7 +18,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from pigfem.core.constants import NU_THESIS
+from pigfem.core.constants import E_THESIS, NU_THESIS
 from pigfem.core.errors import ConvergenceError, InputError
 from pigfem.core.sealing_disk import SealingDisk
 from pigfem.flow.balance import (
@@ -38,6 +38,7 @@ __all__ = [
     "EHL_MU_START",
     "PigBalance",
     "ehl_friction",
+    "fe_ehl_friction",
     "pig_balance",
     "pig_from_inputs",
 ]
@@ -181,6 +182,62 @@ def ehl_friction(viscosity: float, disk: SealingDisk | None = None, **options) -
 
     def mu(fwall: float, beta: float, speed: float) -> float:
         return float(solve_ehl(EHLParams(fwall=fwall, beta=beta, **extra), speed).mu)
+
+    return mu
+
+
+def fe_ehl_friction(
+    viscosity: float, disk: SealingDisk, oversize_pct: float, *, size: float | None = None
+) -> Callable:
+    """Friction coefficient of the lubricated FE disk as ``mu(fwall, beta, speed)``.
+
+    Parameters
+    ----------
+    viscosity : float
+        Lubricant (pipeline fluid) viscosity [Pa s].
+    disk : SealingDisk
+        The disk, meshed with its chamfer.
+    oversize_pct : float
+        Oversize of the disk in the pipe [%].
+    size : float, optional
+        Element size [m] (default that of :class:`pigfem.fem.lubricated.disk.LubricatedDisk`).
+
+    Returns
+    -------
+    callable
+        ``mu(fwall [N/m], beta [rad], speed [m/s]) -> float``; ``fwall`` and ``beta`` are
+        not used: the FE disk has its own wall force and footprint.
+
+    Notes
+    -----
+    The Reynolds film and the Greenwood-Williamson asperities on the deformed FE disk in
+    the pipe (Hencky, the thesis's material modulus 12.25 MPa, roughness of thesis
+    Table 5.1), continued in speed from the dry contact, which is solved once.
+
+    Examples
+    --------
+    >>> from pigfem.core import get_disk
+    >>> from pigfem.studies.pig import fe_ehl_friction
+    >>> mu = fe_ehl_friction(1e-3, get_disk("bh-53"), 3.0, size=0.0075)
+    >>> callable(mu)
+    True
+    """
+    from pigfem.core.inputs import material_from
+
+    if not (math.isfinite(viscosity) and viscosity > 0.0):
+        raise InputError(f"viscosity must be finite and > 0 Pa s, got {viscosity}")
+    material = material_from("hencky", E_THESIS, NU_THESIS)
+    state: dict = {}
+
+    def mu(fwall: float, beta: float, speed: float) -> float:
+        from pigfem.fem.lubricated.disk import LubricatedDisk
+
+        model = LubricatedDisk(disk, material, oversize_pct, eta=viscosity, size=size)
+        if "dry" in state:
+            model.dry = state["dry"]  # the dry contact is the same at every pig speed
+        result = model.run([float(speed)])[-1]
+        state["dry"] = model.dry
+        return float(result.mu)
 
     return mu
 
@@ -353,7 +410,7 @@ def pig_from_inputs(
     nu: float = NU_THESIS,
     correction: float = 1.0,
     mu: float | None = None,
-    ehl: bool = False,
+    ehl: bool | str = False,
     mixture_velocity: float | None = None,
     density: float = WATER.rho,
     viscosity: float = WATER.viscosity,
@@ -378,8 +435,10 @@ def pig_from_inputs(
         Wall force correction [-]; the EHL model sees ``E correction``.
     mu : float, optional
         Fixed friction coefficient [-]; exactly one of ``mu`` and ``ehl``.
-    ehl : bool
-        Friction from the Winkler-EHL model at the pig speed (needs ``mixture_velocity``).
+    ehl : bool or {"winkler", "fe"}
+        Friction at the pig speed (needs ``mixture_velocity``) from the Winkler-EHL model
+        (``True`` or ``"winkler"``) or from the lubricated FE disk (``"fe"``,
+        :func:`fe_ehl_friction`).
     mixture_velocity : float, optional
         Fluid mixture velocity [m/s].
     density, viscosity : float
@@ -406,7 +465,14 @@ def pig_from_inputs(
     oversize = resolve_oversize(disk, oversize_pct, pipe_diameter)
     given = {k: v for k, v in bypass.items() if v is not None}
     design = PigDesign(disk, n_disks, oversize, E=E, nu=nu, correction=correction, **given)
-    friction = ehl_friction(viscosity, disk=disk, E=E * correction, nu=nu) if ehl else None
+    if ehl not in (False, True, "winkler", "fe"):
+        raise InputError(f"ehl must be False, True, 'winkler' or 'fe', got {ehl!r}")
+    if ehl == "fe":
+        friction = fe_ehl_friction(viscosity, disk, oversize)
+    elif ehl:
+        friction = ehl_friction(viscosity, disk=disk, E=E * correction, nu=nu)
+    else:
+        friction = None
     bal = pig_balance(
         design,
         mu=None if ehl else mu,

@@ -136,3 +136,16 @@ def test_ehl_friction_is_the_ehl_model():
 def test_bad_input_raises_input_error(make):
     with pytest.raises(InputError):
         make()
+
+
+def test_fe_ehl_friction_reuses_the_dry_contact():
+    pytest.importorskip("skfem")
+    pytest.importorskip("gmsh")
+    from pigfem.core.sealing_disk import get_disk
+    from pigfem.studies.pig import fe_ehl_friction
+
+    mu = fe_ehl_friction(1e-3, get_disk("bh-53"), 3.0, size=0.0075)
+    slow, fast = mu(0.0, 0.0, 0.1), mu(0.0, 0.0, 10.0)
+    # the sharp FE corner runs in boundary lubrication: near the asperity friction 0.9, and
+    # the viscous shear of the film adds a little at speed
+    assert 0.85 < slow < 0.95 and slow <= fast < 1.1
