@@ -314,6 +314,19 @@ class DiskModel(DiskFEM):
         sol, k, it = self._drive_outermost_secant(sol, r_pipe, target, done, opts)
         return sol, steps + k, its + it
 
+    def _drive_direct_from(self, sol, u_c, opts, r_pipe):
+        """Drive the outermost point of ``sol`` onto ``r_pipe`` [m] from its tangent; the
+        result if that point stays outermost and the rim centre moves inward, else None."""
+        dof, r_ref = self._outermost_dof(sol.x)
+        try:
+            new, k, it = self._drive(dof, r_pipe - r_ref, [sol], opts)
+        except ConvergenceError:
+            return None, 0, 0
+        inward = float(new.x[self.control_dof]) <= u_c
+        if inward and self._outermost_dof(new.x)[0] == dof:
+            return new, k, it
+        return None, k, it
+
     def _drive_outermost_secant(self, sol, r_pipe, target, done, opts):
         """Drive the rim centre until the outermost point sits on the pipe (secant)."""
         d = self.disk
@@ -325,12 +338,21 @@ class DiskModel(DiskFEM):
         path = [sol]
         sol, n_steps, n_iter = self._drive(self.control_dof, goal, path, opts)
         path = [path[-1], sol]
-        prev, wrong_way = None, 0
+        prev, wrong_way, direct = None, 0, True
         for _ in range(_MAX_OVERSIZE_CORRECTIONS):
             u_c = float(sol.x[self.control_dof])
             miss = self.outermost_radius(sol.x) - r_pipe
             if abs(miss) <= _OUTERMOST_RTOL * d.rs:
                 return sol, n_steps, n_iter
+            if direct and self._handover_slope(path) >= _HANDOVER_SLOPE:
+                # the corner has turned inward: drive it onto the pipe itself, from this
+                # state's tangent (the secant of the corner's values along the rim-centre
+                # path is a poor predictor so close to the turn)
+                direct = False
+                new, k, it = self._drive_direct_from(sol, u_c, opts, r_pipe)
+                n_steps, n_iter = n_steps + k, n_iter + it
+                if new is not None:
+                    return new, n_steps, n_iter
             if prev is not None and u_c != prev[0]:
                 s_new = (miss - prev[1]) / (u_c - prev[0])
                 if s_new > 0:

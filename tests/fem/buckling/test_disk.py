@@ -7,6 +7,10 @@ from pigfem.core import Hencky, get_disk
 from pigfem.core.errors import InputError
 from pigfem.fem.buckling import disk_buckling
 
+#: the sweep puts the outermost point on the pipe to 1e-7 rs, so an achieved oversize is
+#: its target to about 1e-5 %: the bracket width carries that twice
+OVERSIZE_ATOL_PCT = 2e-5
+
 
 @pytest.fixture(scope="module")
 def tip_model():
@@ -20,7 +24,7 @@ def test_free_rim_under_dead_tip_load_wrinkles(tip_model):
     res = disk_buckling(tip_model, 1.0, harmonics=range(6), refinements=1)
     assert res.n == 3 and res.load == "tip"
     a, b = res.bracket_pct
-    assert a <= res.buckling_oversize_pct <= b and b - a <= 0.2 + 1e-9
+    assert a <= res.buckling_oversize_pct <= b and b - a <= 0.2 + OVERSIZE_ATOL_PCT
     # the eigenvalue of n = 3 changes sign across the bracket
     i = res.harmonics.index(3)
     ov = np.asarray(res.oversizes_pct)
