@@ -14,6 +14,7 @@ the fast path being taken.
 
 from __future__ import annotations
 
+import threading
 import warnings
 
 import numpy as np
@@ -93,6 +94,9 @@ class _Symbolic:
 
 
 _symbolic: list[_Symbolic] = []
+#: the cached solvers are shared: threads of one process (a threaded Dask worker) take
+#: turns to factorize and solve with them
+_LOCK = threading.RLock()
 
 
 def _cached(K) -> _Symbolic | None:
@@ -161,7 +165,8 @@ class Factorization:
         self._ldl = None
         self._lu = None
         if symmetric is not False:
-            self._ldl = self._try_ldl(K, symmetric)
+            with _LOCK:
+                self._ldl = self._try_ldl(K, symmetric)
             if self._ldl is not None:
                 self.method = "ldl"
                 self._version = self._ldl.version
@@ -222,6 +227,17 @@ class Factorization:
     def solve(self, b) -> np.ndarray:
         """``x`` of ``K x = b``; ``b`` of shape ``(n,)`` [units of ``K x``]."""
         b = np.asarray(b, dtype=float)
+        with _LOCK:
+            x = self._solve_ldl(b)
+        if x is not None:
+            return x
+        x = self._lu.solve(b)
+        if not np.all(np.isfinite(x)):
+            raise ConvergenceError("singular tangent matrix (non-finite correction)")
+        return x
+
+    def _solve_ldl(self, b):
+        """The LDL^T solution, or None (and the LU made) where there is none to trust."""
         if self._ldl is not None and self._ldl.version != self._version:
             # another matrix of this pattern was factorized since: factorize this one again
             entry = self._try_ldl(self.K, True, self._ldl)
@@ -245,10 +261,7 @@ class Factorization:
             self._ldl = None
             self.method = "lu"
             self._lu = self._factor_lu(self.K)
-        x = self._lu.solve(b)
-        if not np.all(np.isfinite(x)):
-            raise ConvergenceError("singular tangent matrix (non-finite correction)")
-        return x
+        return None
 
 
 def factorize(K, symmetric: bool | None = None) -> Factorization:

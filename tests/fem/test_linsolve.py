@@ -88,3 +88,20 @@ def test_reused_ordering_keeps_each_factorization_its_own_matrix():
 
 def test_solve_tolerance_is_far_above_roundoff():
     assert ROUNDOFF < SOLVE_RTOL < 1e-6
+
+
+def test_threads_sharing_one_pattern_each_solve_their_own_matrix():
+    from concurrent.futures import ThreadPoolExecutor
+
+    b = np.ones(300)
+
+    def work(shift):
+        K = _laplacian(300, shift)
+        worst = 0.0
+        for _ in range(20):
+            worst = max(worst, _residual(K, factorize(K).solve(b), b))
+        return worst
+
+    with ThreadPoolExecutor(4) as pool:
+        worst = list(pool.map(work, [0.1, 0.5, 1.0, 2.0]))
+    assert max(worst) < ROUNDOFF
