@@ -44,8 +44,8 @@ def _fluids_cd(re, kind, friction_on="bypass"):
     from fluids.fittings import diffuser_sharp
     from fluids.friction import Churchill_1977
 
+    from pigfem.flow.losses import contraction_idelchik, deflector_disk_loss
     from pigfem.flow.pressure_drop import TABLE_8_1 as g
-    from pigfem.flow.pressure_drop import contraction_idelchik, deflector_disk_loss
 
     fd = Churchill_1977(float(re), g.roughness / g.d)
     friction = K_from_f(fd, g.L, g.d if friction_on == "bypass" else g.D)
@@ -62,16 +62,14 @@ def compute(level: str):
     from fluids.fittings import diffuser_sharp, entrance_sharp
     from fluids.friction import Churchill_1977
 
-    from pigfem.flow.pressure_drop import (
-        TABLE_8_1,
-        WATER,
-        bypass_pressure_drop,
+    from pigfem.flow.losses import (
         churchill_darcy,
         churchill_fanning,
         contraction_idelchik,
         deflector_disk_loss,
         expansion_borda_carnot,
     )
+    from pigfem.flow.pressure_drop import TABLE_8_1, WATER, bypass_pressure_drop
     from pigfem.verify import compare, timed
 
     g = TABLE_8_1

@@ -46,7 +46,8 @@ def compute(level: str):
     from fluids.friction import Churchill_1977
 
     from pigfem.analytical.wall import wall_force
-    from pigfem.flow.pressure_drop import WATER, contraction_idelchik
+    from pigfem.flow.losses import contraction_idelchik
+    from pigfem.flow.pressure_drop import WATER
     from pigfem.studies.pig import pig_balance
     from pigfem.verify import compare, timed
 

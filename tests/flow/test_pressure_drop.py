@@ -1,4 +1,4 @@
-"""Tests of pigfem.flow.pressure_drop: Churchill (Fanning/Darcy), Idelchik bypass losses, dP."""
+"""Tests of pigfem.flow.pressure_drop and pigfem.flow.losses: Churchill, Idelchik, dP."""
 
 import math
 
@@ -6,6 +6,13 @@ import numpy as np
 import pytest
 
 from pigfem.core.errors import InputError
+from pigfem.flow.losses import (
+    churchill_darcy,
+    churchill_fanning,
+    contraction_idelchik,
+    deflector_disk_loss,
+    expansion_borda_carnot,
+)
 from pigfem.flow.pressure_drop import (
     TABLE_8_1,
     WATER,
@@ -13,11 +20,6 @@ from pigfem.flow.pressure_drop import (
     Fluid,
     bypass_cd,
     bypass_pressure_drop,
-    churchill_darcy,
-    churchill_fanning,
-    contraction_idelchik,
-    deflector_disk_loss,
-    expansion_borda_carnot,
     reynolds_number,
 )
 
