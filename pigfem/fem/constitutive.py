@@ -27,6 +27,8 @@ __all__ = [
     "Model",
     "MooneyRivlinModel",
     "StVenantKirchhoffModel",
+    "det_hessian",
+    "invariant_hessians",
     "model_for",
 ]
 
@@ -71,6 +73,46 @@ def inv3(F):
             j1, j2 = (j + 1) % 3, (j + 2) % 3
             c[j, i] = F[i1, j1] * F[i2, j2] - F[i1, j2] * F[i2, j1]
     return c / J, J
+
+
+def det_hessian(Finv, J, i, j):
+    """``d2J/dF2`` on the components ``(i[a], j[a])`` of ``F``: ``(m, m, ...)`` [-].
+
+    .. math:: \frac{\\partial^2 J}{\\partial F_{iJ} \\partial F_{kL}}
+              = J (F^{-1}_{Ji} F^{-1}_{Lk} - F^{-1}_{Jk} F^{-1}_{Li})
+
+    (Holzapfel, Nonlinear Solid Mechanics, 2000, Sec. 2.5), with ``a = (i, J)``, ``b = (k, L)``.
+    """
+    ci, cj, ri, rj = i[:, None], j[:, None], i[None, :], j[None, :]
+    v = Finv[j, i]
+    return J * (v[:, None] * v[None, :] - Finv[cj, ri] * Finv[rj, ci])
+
+
+def invariant_hessians(F, C, B, I1, i, j):
+    """The Kronecker factors and ``d2 I2/dF2`` on the components ``(i[a], j[a])`` of ``F``.
+
+    Returns ``(dik, djl, d2I2)``, each ``(m, m, ...)``: ``d2 I1/dF2 = 2 dik djl`` and
+
+    .. math:: \frac{\\partial^2 I_2}{\\partial F_{iJ} \\partial F_{kL}}
+              = 2 (2 F_{iJ} F_{kL} + I_1 \\delta_{ik} \\delta_{JL} - \\delta_{ik} C_{LJ}
+              - F_{iL} F_{kJ} - B_{ik} \\delta_{JL})
+
+    (Holzapfel 2000, Sec. 6.4), with ``C = F^T F`` and ``B = F F^T``.
+    """
+    ci, cj, ri, rj = i[:, None], j[:, None], i[None, :], j[None, :]
+    m = i.size
+    tail1 = (1,) * (F.ndim - 2)
+    Fm = F[i, j]
+    dik = (ci == ri).astype(float).reshape((m, m, *tail1))
+    djl = (cj == rj).astype(float).reshape((m, m, *tail1))
+    d2I2 = 2.0 * (
+        2.0 * Fm[:, None] * Fm[None, :]
+        + I1 * dik * djl
+        - dik * C[rj, cj]
+        - F[ci, rj] * F[ri, cj]
+        - B[ci, ri] * djl
+    )
+    return dik, djl, d2I2
 
 
 def _tail_first(t):
@@ -448,19 +490,9 @@ class MooneyRivlinModel(Model):
         i, j = _ACT_I, _ACT_J
         ci, cj = i[:, None], j[:, None]  # row index a = (i, J)
         ri, rj = i[None, :], j[None, :]  # column index b = (k, L)
-        F5, d15, d25, dJ5 = F[i, j], d1[i, j], d2[i, j], dJ[i, j]
-        tail5 = (1,) * len(tail)
-        dik = (ci == ri).astype(float).reshape((5, 5, *tail5))
-        djl = (cj == rj).astype(float).reshape((5, 5, *tail5))
-        dd2 = 2.0 * (
-            2.0 * F5[:, None] * F5[None, :]
-            + I1 * dik * djl
-            - dik * C[rj, cj]
-            - F[ci, rj] * F[ri, cj]
-            - B[ci, ri] * djl
-        )
-        v = Finv[j, i]
-        ddJ = J * (v[:, None] * v[None, :] - Finv[cj, ri] * Finv[rj, ci])
+        d15, d25, dJ5 = d1[i, j], d2[i, j], dJ[i, j]
+        dik, djl, dd2 = invariant_hessians(F, C, B, I1, i, j)
+        ddJ = det_hessian(Finv, J, i, j)
         A5 = (
             W1 * 2.0 * dik * djl
             + W2 * dd2
@@ -478,13 +510,10 @@ class MooneyRivlinModel(Model):
         G = J * np.swapaxes(Finv, 0, 1)
         if not tangent:
             return J - 1.0, G, None
-        # d2J/dF2 on the active components only (25 of 81 entries, as the deviatoric tangent):
-        # J (F^-1_Ji F^-1_Lk - F^-1_Jk F^-1_Li) with a = (i, J), b = (k, L)
+        # d2J/dF2 on the active components only (25 of 81 entries, as the deviatoric tangent)
         i, j = _ACT_I, _ACT_J
-        ci, cj, ri, rj = i[:, None], j[:, None], i[None, :], j[None, :]
-        v = Finv[j, i]
         dG = np.zeros((3, 3, 3, 3, *F.shape[2:]))
-        dG[ci, cj, ri, rj] = J * (v[:, None] * v[None, :] - Finv[cj, ri] * Finv[rj, ci])
+        dG[i[:, None], j[:, None], i[None, :], j[None, :]] = det_hessian(Finv, J, i, j)
         return J - 1.0, G, dG
 
 

@@ -76,7 +76,7 @@ def _svk(model, F):
 
 
 def _mooney(model, F):
-    from pigfem.fem.constitutive import inv3
+    from pigfem.fem.constitutive import det_hessian, inv3, invariant_hessians
 
     a, b = model.C10, model.C01
     C = np.einsum("kI...,kJ...->IJ...", F, F)
@@ -89,35 +89,21 @@ def _mooney(model, F):
     WJ = -2.0 / 3.0 * a * j23 * I1 / J - 4.0 / 3.0 * b * j43 * I2 / J
     # second derivatives of I1, I2, J on the shear components; the first derivatives
     # dI/dF vanish there at the block-form state, so their outer products drop out
-    i, j = _SI, _SJ
-    ci, cj, ri, rj = i[:, None], j[:, None], i[None, :], j[None, :]
-    F4 = F[i, j]
-    tail1 = (1,) * (F.ndim - 2)
-    dik = (ci == ri).astype(float).reshape((4, 4, *tail1))
-    djl = (cj == rj).astype(float).reshape((4, 4, *tail1))
-    dd2 = 2.0 * (
-        2.0 * F4[:, None] * F4[None, :]
-        + I1 * dik * djl
-        - dik * C[rj, cj]
-        - F[ci, rj] * F[ri, cj]
-        - B[ci, ri] * djl
-    )
-    v = Finv[j, i]
-    ddJ = J * (v[:, None] * v[None, :] - Finv[cj, ri] * Finv[rj, ci])
+    dik, djl, dd2 = invariant_hessians(F, C, B, I1, _SI, _SJ)
+    ddJ = det_hessian(Finv, J, _SI, _SJ)
     return W1 * 2.0 * dik * djl + W2 * dd2 + WJ * ddJ
 
 
 def _volumetric_shear(model, F):
     """Shear block of ``d2g/dF2`` of the model's volumetric measure ``g``."""
-    from pigfem.fem.constitutive import HenckyModel, MooneyRivlinModel, inv3
+    from pigfem.fem.constitutive import HenckyModel, MooneyRivlinModel, det_hessian, inv3
 
     i, j = _SI, _SJ
     ci, cj, ri, rj = i[:, None], j[:, None], i[None, :], j[None, :]
     if isinstance(model, MooneyRivlinModel):
-        # g = J - 1: d2J/dF2 = J (F^-1_Ji F^-1_Lk - F^-1_Jk F^-1_Li)
+        # g = J - 1
         Finv, J = inv3(F)
-        v = Finv[j, i]
-        return J * (v[:, None] * v[None, :] - Finv[cj, ri] * Finv[rj, ci])
+        return det_hessian(Finv, J, i, j)
     if isinstance(model, HenckyModel):
         # g = ln J: d2g/dF2 = -F^-1_Jk F^-1_Li
         Finv, _ = inv3(F)
