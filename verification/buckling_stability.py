@@ -10,7 +10,7 @@ or no crossing) or stop with a named error (a ``ConvergenceError`` of the disk s
 
 from __future__ import annotations
 
-from pigfem.verify import Case, compare
+from pigfem.verify import Case, stability_summary
 
 NAME = "buckling_stability"
 SOURCE = "pigfem stability matrix"
@@ -83,18 +83,9 @@ def compute(level):
                 ),
             )
         )
-    ok = sum(e.ok for e in entries)
-    conv = sum(e.outcome == "converged" for e in entries)
     results = [
-        compare(
-            NAME,
-            "entries with a verdict or a named error [fraction]",
-            ok / len(entries),
-            1.0,
-            0.0,
-            kind="abs",
-            source=SOURCE,
-            note=f"{conv} of {len(entries)} converged, {ok - conv} named errors",
+        stability_summary(
+            NAME, entries, SOURCE, quantity="entries with a verdict or a named error [fraction]"
         )
     ]
     return {"results": results, "stability": entries}

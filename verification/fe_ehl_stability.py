@@ -10,7 +10,7 @@ raise a named error (a ``ConvergenceError`` naming the last converged speed, a
 
 from __future__ import annotations
 
-from pigfem.verify import Case, compare
+from pigfem.verify import Case, stability_summary
 
 NAME = "fe_ehl_stability"
 SOURCE = "pigfem stability matrix"
@@ -94,20 +94,7 @@ def compute(level):
                     iterations=lambda r: r.iterations,
                 )
             )
-    ok = sum(e.ok for e in entries)
-    conv = sum(e.outcome == "converged" for e in entries)
-    results = [
-        compare(
-            NAME,
-            "entries converged or stopped with a named error [fraction]",
-            ok / len(entries),
-            1.0,
-            0.0,
-            kind="abs",
-            source=SOURCE,
-            note=f"{conv} of {len(entries)} converged, {ok - conv} named errors",
-        )
-    ]
+    results = [stability_summary(NAME, entries, SOURCE)]
     return {"results": results, "stability": entries}
 
 

@@ -12,6 +12,7 @@ from pigfem.verify.case import (
     StabilityEntry,
     compare,
     probe,
+    stability_summary,
     timed,
 )
 from pigfem.verify.discovery import CASES_PACKAGE, discover, get_case, source_digest
@@ -31,5 +32,6 @@ __all__ = [
     "order_result",
     "probe",
     "source_digest",
+    "stability_summary",
     "timed",
 ]

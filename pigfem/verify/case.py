@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 import time
 import traceback
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -28,6 +28,7 @@ __all__ = [
     "StabilityEntry",
     "compare",
     "probe",
+    "stability_summary",
     "timed",
 ]
 
@@ -373,6 +374,47 @@ class Case:
             tb = traceback.format_exc(limit=3)
             return CaseRun(self.name, level, (), _since(t0), {"traceback": {"text": tb}}, (), msg)
         return CaseRun(self.name, level, results, _since(t0), series, stability)
+
+
+def stability_summary(
+    case: str,
+    entries: Sequence[StabilityEntry],
+    source: str,
+    quantity: str = "entries converged or stopped with a named error [fraction]",
+) -> Result:
+    """The check of a stability matrix: the fraction of acceptable entries must be 1.
+
+    Parameters
+    ----------
+    case : str
+        Case name.
+    entries : sequence of StabilityEntry
+        The matrix, from :func:`probe`.
+    source : str
+        Where the matrix comes from.
+    quantity : str
+        What an acceptable entry is, with the unit ``[fraction]``.
+
+    Examples
+    --------
+    >>> from pigfem.verify import probe, stability_summary
+    >>> entries = [probe("demo", "x = 2", lambda: 2.0)]
+    >>> r = stability_summary("demo", entries, "a demo")
+    >>> r.value, r.passed, r.note
+    (1.0, True, '1 of 1 converged, 0 named errors')
+    """
+    ok = sum(e.ok for e in entries)
+    conv = sum(e.outcome == "converged" for e in entries)
+    return compare(
+        case,
+        quantity,
+        ok / len(entries),
+        1.0,
+        0.0,
+        kind="abs",
+        source=source,
+        note=f"{conv} of {len(entries)} converged, {ok - conv} named errors",
+    )
 
 
 def timed(fn: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[Any, float]:
