@@ -6,19 +6,17 @@ import sys
 
 from pigfem.cli.common import (
     add_disk_flags,
-    add_material_flags,
     assumed,
     assumed_line,
     disk_from_args,
     emit,
-    finite,
     format_table,
     length,
     mu_value,
     positive,
     whole,
 )
-from pigfem.core.inputs import MAX_MODULUS
+from pigfem.cli.fem import add_fe_material_flags
 
 #: largest oversize the buckling scan takes [%]: the disk models' pipe-contact range (a
 #: larger oversize pushes the rim past the spacer in the thesis disks)
@@ -33,24 +31,7 @@ def add_buckling(sub) -> None:
         help="harmonic stability of the disk FEM: buckling oversize and wave number n",
     )
     add_disk_flags(p)
-    add_material_flags(p)
-    p.add_argument(
-        "--E",
-        type=positive("--E", MAX_MODULUS),
-        default=None,
-        help="Young's modulus [Pa] (default 12.25 MPa, the thesis's disk material)",
-    )
-    p.add_argument(
-        "--nu", type=finite("--nu", -1.0, 0.5), default=0.45, help="Poisson's ratio [-]"
-    )
-    p.add_argument(
-        "--C10",
-        type=finite("--C10", -MAX_MODULUS, MAX_MODULUS),
-        help="Mooney-Rivlin C10 [Pa] (with --C01)",
-    )
-    p.add_argument(
-        "--C01", type=finite("--C01", -MAX_MODULUS, MAX_MODULUS), help="Mooney-Rivlin C01 [Pa]"
-    )
+    add_fe_material_flags(p)
     p.add_argument("--mu", type=mu_value(), default=0.3, help="friction coefficient [-]")
     p.add_argument(
         "--load",

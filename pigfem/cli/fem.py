@@ -36,6 +36,7 @@ DOFS_BASE = 1000.0
 
 __all__ = [
     "add_disk",
+    "add_fe_material_flags",
     "add_hertz",
     "add_mesh",
     "run_disk",
@@ -170,24 +171,7 @@ def add_disk(sub) -> None:
         help="increasing oversizes [%%]",
     )
     p.add_argument("--mu", type=mu_value(), default=0.3, help="friction coefficient [-]")
-    add_material_flags(p)
-    p.add_argument(
-        "--C10",
-        type=finite("--C10", -MAX_MODULUS, MAX_MODULUS),
-        help="Mooney-Rivlin C10 [Pa] (with --C01)",
-    )
-    p.add_argument(
-        "--C01", type=finite("--C01", -MAX_MODULUS, MAX_MODULUS), help="Mooney-Rivlin C01 [Pa]"
-    )
-    p.add_argument(
-        "--E",
-        type=positive("--E", MAX_MODULUS),
-        default=None,
-        help="Young's modulus [Pa] (default 12.25 MPa, the thesis's disk material)",
-    )
-    p.add_argument(
-        "--nu", type=finite("--nu", -1.0, 0.5), default=0.45, help="Poisson's ratio [-]"
-    )
+    add_fe_material_flags(p)
     p.add_argument(
         "--load",
         choices=("tip", "contact"),
@@ -218,6 +202,29 @@ def add_disk(sub) -> None:
     )
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_disk)
+
+
+def add_fe_material_flags(p) -> None:
+    """``--material``, ``--C10``/``--C01``, ``--E`` and ``--nu`` of a finite element disk
+    (read back by :func:`_disk_material`)."""
+    add_material_flags(p)
+    p.add_argument(
+        "--C10",
+        type=finite("--C10", -MAX_MODULUS, MAX_MODULUS),
+        help="Mooney-Rivlin C10 [Pa] (with --C01)",
+    )
+    p.add_argument(
+        "--C01", type=finite("--C01", -MAX_MODULUS, MAX_MODULUS), help="Mooney-Rivlin C01 [Pa]"
+    )
+    p.add_argument(
+        "--E",
+        type=positive("--E", MAX_MODULUS),
+        default=None,
+        help="Young's modulus [Pa] (default 12.25 MPa, the thesis's disk material)",
+    )
+    p.add_argument(
+        "--nu", type=finite("--nu", -1.0, 0.5), default=0.45, help="Poisson's ratio [-]"
+    )
 
 
 def _disk_material(args):
