@@ -297,35 +297,31 @@ class DiskModel(DiskFEM):
         if len(converged) < 2 or self._handover_slope(converged) < _HANDOVER_SLOPE:
             # near the start the driven corner turns from outward to inward: a poor control
             return self._drive_outermost_secant(sol, r_pipe, target, done, opts)
-        steps = its = 0
-        u_c0 = float(sol.x[self.control_dof])
-        dof, r_ref = self._outermost_dof(sol.x)
-        try:
-            new, k, it = self._drive(dof, r_pipe - r_ref, converged, opts)
-        except ConvergenceError:
-            new = None
-        if new is not None:
-            steps, its = steps + k, its + it
-            inward = float(new.x[self.control_dof]) <= u_c0
-            if inward and self._outermost_dof(new.x)[0] == dof:
-                return new, steps, its
-            if inward:  # another node is outermost now: correct from this nearby state
-                sol = new
-        sol, k, it = self._drive_outermost_secant(sol, r_pipe, target, done, opts)
+        new, steps, its, ok = self._drive_direct(converged, r_pipe, opts)
+        if ok:
+            return new, steps, its
+        # another node is outermost now: correct from this nearby state (if it is one)
+        sol, k, it = self._drive_outermost_secant(new or sol, r_pipe, target, done, opts)
         return sol, steps + k, its + it
 
-    def _drive_direct_from(self, sol, u_c, opts, r_pipe):
-        """Drive the outermost point of ``sol`` onto ``r_pipe`` [m] from its tangent; the
-        result if that point stays outermost and the rim centre moves inward, else None."""
-        dof, r_ref = self._outermost_dof(sol.x)
+    def _drive_direct(self, path, r_pipe, opts):
+        """Drive the outermost point of the last state of ``path`` onto ``r_pipe`` [m],
+        predicted along the secant of ``path`` (its tangent from one state).
+
+        Returns ``(state, steps, iterations, done)``: ``done`` when the driven point is still
+        the outermost one and the rim centre moved inward with it; otherwise ``state`` is
+        the converged state nearby (the rim centre moved inward) or ``None``.
+        """
+        u_c0 = float(path[-1].x[self.control_dof])
+        dof, r_ref = self._outermost_dof(path[-1].x)
         try:
-            new, k, it = self._drive(dof, r_pipe - r_ref, [sol], opts)
+            new, k, it = self._drive(dof, r_pipe - r_ref, path, opts)
         except ConvergenceError:
-            return None, 0, 0
-        inward = float(new.x[self.control_dof]) <= u_c
+            return None, 0, 0, False
+        inward = float(new.x[self.control_dof]) <= u_c0
         if inward and self._outermost_dof(new.x)[0] == dof:
-            return new, k, it
-        return None, k, it
+            return new, k, it, True
+        return (new if inward else None), k, it, False
 
     def _drive_outermost_secant(self, sol, r_pipe, target, done, opts):
         """Drive the rim centre until the outermost point sits on the pipe (secant)."""
@@ -349,9 +345,9 @@ class DiskModel(DiskFEM):
                 # state's tangent (the secant of the corner's values along the rim-centre
                 # path is a poor predictor so close to the turn)
                 direct = False
-                new, k, it = self._drive_direct_from(sol, u_c, opts, r_pipe)
+                new, k, it, ok = self._drive_direct([sol], r_pipe, opts)
                 n_steps, n_iter = n_steps + k, n_iter + it
-                if new is not None:
+                if ok:
                     return new, n_steps, n_iter
             if prev is not None and u_c != prev[0]:
                 s_new = (miss - prev[1]) / (u_c - prev[0])
