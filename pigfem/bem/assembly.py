@@ -219,7 +219,7 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
         cls = classify(dist, mesh.lengths[ee], allow_on_element=True)
         # (local node, U/T, l, m, pair), components first so that every sum and copy runs
         # on contiguous rows: the far rule everywhere, then the closer pairs
-        out = integrate_dense_far(mesh, mesh.nodes[rows], kernel_first, components_first=True)
+        out = integrate_dense_far(mesh, mesh.nodes[rows], kernel_first)
         out = out.reshape(16, nr * n_el)
         for c, kind in ((1, "mid"), (2, "near")):
             sel = np.flatnonzero(cls == c)

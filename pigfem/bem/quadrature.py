@@ -175,9 +175,7 @@ def integrate_pairs(
     return np.stack([i12 - i2, i2], axis=1)
 
 
-def integrate_dense_far(
-    mesh: BoundaryMesh, x0: np.ndarray, kernel, components_first: bool = False
-) -> np.ndarray:
+def integrate_dense_far(mesh: BoundaryMesh, x0: np.ndarray, kernel) -> np.ndarray:
     """The far rule for every (point, element) pair of a block, sharing element geometry.
 
     Parameters
@@ -186,17 +184,16 @@ def integrate_dense_far(
     x0 : ndarray, shape (C, 2)
         Source points [m].
     kernel : callable
-        As in :func:`integrate_pairs`, called once per Gauss point with ``r`` and ``n`` of
-        shape (C, M, 2).
-    components_first : bool
-        The kernel returns its components first, ``(*K, C, M)``, and so does the result,
-        ``(2, *K, C, M)``: the sums then run on contiguous arrays (the assembly's hot path).
+        ``kernel(r, n)`` with ``r`` and ``n`` of shape (C, M, 2), called once per Gauss
+        point, returning its components first, ``(*K, C, M)`` (as
+        ``kelvin_UT(..., components_first=True)``): the sums then run on contiguous arrays
+        (the assembly's hot path).
 
     Returns
     -------
-    ndarray, shape (C, M, 2, *K)
-        Integral for each of the element's two nodes (``(2, *K, C, M)`` with
-        ``components_first``).
+    ndarray, shape (2, *K, C, M)
+        Integral for each of the element's two nodes, as :func:`integrate_pairs` with the
+        component axes first.
     """
     xq, wq = gauss_legendre(_Q_FAR)
     a, b = mesh.ends[:, 0], mesh.ends[:, 1]
@@ -208,10 +205,8 @@ def integrate_dense_far(
     for q in range(xq.size):  # a few Gauss points: each one array expression over all pairs
         x = a + (b - a) * (0.5 * (1.0 + xq[q]))
         kv = kernel(x[None] - x0[:, None, :], normals)
-        if not components_first:
-            kv = np.moveaxis(kv, (0, 1), (-2, -1))
         # kv w_j and then (kv w_j) N_2 = kv w_2, in place: no temporaries of the pair size
-        kv = np.multiply(kv, wj[q], out=kv if components_first else None)
+        kv *= wj[q]
         if i12 is None:
             i12 = kv.copy()
             i2 = np.multiply(kv, n2[q], out=kv)
@@ -220,8 +215,7 @@ def integrate_dense_far(
             kv *= n2[q]
             i2 += kv
     i12 -= i2
-    out = np.stack([i12, i2])  # (2, *K, C, M)
-    return out if components_first else np.moveaxis(out, (-2, -1), (0, 1))
+    return np.stack([i12, i2])
 
 
 def classify(dist: np.ndarray, lengths: np.ndarray, allow_on_element: bool) -> np.ndarray:

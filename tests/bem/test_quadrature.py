@@ -1,4 +1,4 @@
-"""Boundary element quadrature (pigfem.bem.quadrature): the dense far rule in both layouts."""
+"""Boundary element quadrature (pigfem.bem.quadrature): the dense far rule."""
 
 import numpy as np
 
@@ -14,22 +14,15 @@ def _mesh():
     return polygon_mesh([[0, 0], [2.0, 0], [2.0, 0.5], [0, 0.5]], [6, 3, 6, 3])
 
 
-def test_dense_far_rule_is_the_pairwise_far_rule_in_both_layouts():
+def test_dense_far_rule_is_the_pairwise_far_rule():
     mesh = _mesh()
     x0 = mesh.nodes[:5]
-    last = integrate_dense_far(mesh, x0, lambda r, n: kelvin_UT(r, n, 0.3, 4.0))
     first = integrate_dense_far(
-        mesh,
-        x0,
-        lambda r, n: kelvin_UT(r, n, 0.3, 4.0, components_first=True),
-        components_first=True,
+        mesh, x0, lambda r, n: kelvin_UT(r, n, 0.3, 4.0, components_first=True)
     )
-    assert last.shape == (5, mesh.n_elements, 2, 2, 2, 2)
     assert first.shape == (2, 2, 2, 2, 5, mesh.n_elements)
+    last = np.moveaxis(first, (-2, -1), (0, 1))
     scale = np.abs(last).max()
-    np.testing.assert_allclose(
-        np.moveaxis(first, (-2, -1), (0, 1)), last, rtol=0, atol=LAYOUT_ROUND_OFF * scale
-    )
     # pairs that do not touch their source point: the same rule element by element
     ii, ee = np.nonzero(np.ones((5, mesh.n_elements), bool))
     keep = ~(mesh.conn[ee] == ii[:, None]).any(axis=1)
