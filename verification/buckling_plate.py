@@ -92,14 +92,32 @@ def compute(level):
     results, series = [], {}
     for edge in ("clamped", "simple"):
         ref = _k_reference(edge)
-        ks, hs = [], []
+        ks, hs, rungs = [], [], []
         for nr in NR[level]:
             t0 = time.perf_counter()
             k, dofs, others = critical_k(edge, nr)
             ks.append(k)
             hs.append(A / nr)
             dt = time.perf_counter() - t0
+            rungs.append((dofs, dt))
         series[f"k_{edge}"] = {"h": hs, "k": ks}
+        # the coarser rungs of the ladder: their error against their run time
+        for h, k, (d, t) in list(zip(hs, ks, rungs, strict=True))[:-1]:
+            results.append(
+                compare(
+                    NAME,
+                    f"N_cr a^2/D, {edge} edge, rung h = {h:.3g} m [-]",
+                    k,
+                    ref,
+                    ERROR_CAP,
+                    resolution=h,
+                    dofs=d,
+                    runtime_s=t,
+                    source=SOURCE,
+                    informational=True,
+                    note="a coarser rung of the ladder; the finest is the check",
+                )
+            )
         results.append(
             compare(
                 NAME,

@@ -81,16 +81,34 @@ def compute(level):
     results, series = [], {}
     finest = {}
     for n in HARMONICS:
-        vals, hs = [], []
+        vals, hs, rungs = [], [], []
         for nr in NR[level]:
             t0 = time.perf_counter()
             v, dofs, ro = critical_q(nr, n)
             vals.append(v)
             hs.append(H_R * R / nr)
             dt = time.perf_counter() - t0
+            rungs.append((dofs, dt))
         ref = (R / ro) ** 2
         finest[n] = vals[-1]
         series[f"q_n{n}"] = {"h": hs, "q_over_n2D_R3": vals}
+        # the coarser rungs of the ladder: their error against their run time
+        for h, v, (d, t) in list(zip(hs, vals, rungs, strict=True))[:-1]:
+            results.append(
+                compare(
+                    NAME,
+                    f"q_cr R^3 / (n^2 D), n={n}, rung h = {h:.3g} m [-]",
+                    v,
+                    ref,
+                    _tolerance(n),
+                    resolution=h,
+                    dofs=d,
+                    runtime_s=t,
+                    source=SOURCE,
+                    informational=True,
+                    note="a coarser rung of the ladder; the finest is the check",
+                )
+            )
         results.append(
             compare(
                 NAME,
