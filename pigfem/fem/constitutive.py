@@ -30,6 +30,7 @@ __all__ = [
     "det_hessian",
     "invariant_hessians",
     "model_for",
+    "restrict_tangent",
 ]
 
 _EYE = np.eye(3)
@@ -88,10 +89,11 @@ def det_hessian(Finv, J, i, j):
     return J * (v[:, None] * v[None, :] - Finv[cj, ri] * Finv[rj, ci])
 
 
-def invariant_hessians(F, C, B, I1, i, j):
+def invariant_hessians(F, C, B, I1, i, j, second: bool = True):
     """The Kronecker factors and ``d2 I2/dF2`` on the components ``(i[a], j[a])`` of ``F``.
 
-    Returns ``(dik, djl, d2I2)``, each ``(m, m, ...)``: ``d2 I1/dF2 = 2 dik djl`` and
+    Returns ``(dik, djl, d2I2)``, each ``(m, m, ...)`` (``d2I2`` is ``None`` without
+    ``second``, for energies without ``I2``): ``d2 I1/dF2 = 2 dik djl`` and
 
     .. math:: \frac{\\partial^2 I_2}{\\partial F_{iJ} \\partial F_{kL}}
               = 2 (2 F_{iJ} F_{kL} + I_1 \\delta_{ik} \\delta_{JL} - \\delta_{ik} C_{LJ}
@@ -105,6 +107,8 @@ def invariant_hessians(F, C, B, I1, i, j):
     Fm = F[i, j]
     dik = (ci == ri).astype(float).reshape((m, m, *tail1))
     djl = (cj == rj).astype(float).reshape((m, m, *tail1))
+    if not second:
+        return dik, djl, None
     d2I2 = 2.0 * (
         2.0 * Fm[:, None] * Fm[None, :]
         + I1 * dik * djl
@@ -113,6 +117,22 @@ def invariant_hessians(F, C, B, I1, i, j):
         - B[ci, ri] * djl
     )
     return dik, djl, d2I2
+
+
+def restrict_tangent(A):
+    """Active 5 x 5 block ``(5, 5, ...)`` of a tangent ``(3, 3, 3, 3, ...)``, components
+    ``(0,0), (0,1), (1,0), (1,1), (2,2)``."""
+    return A[_ACT_I[:, None], _ACT_J[:, None], _ACT_I[None, :], _ACT_J[None, :]]
+
+
+def _full_tangent(A5):
+    """The ``(3, 3, 3, 3, ...)`` tangent with its active block ``A5`` filled (zero elsewhere)."""
+    if A5 is None:
+        return None
+    i, j = _ACT_I, _ACT_J
+    A = np.zeros((3, 3, 3, 3, *A5.shape[2:]))
+    A[i[:, None], j[:, None], i[None, :], j[None, :]] = A5
+    return A
 
 
 def _tail_first(t):
@@ -144,14 +164,11 @@ def _push_material_tangent(F, S, CC5):
     :math:`\\Phi_{ac} = F_{i_a I_c} \\delta_{J_a J_c}` (5 x 5 per quadrature point).
     """
     i, j = _ACT_I, _ACT_J
-    tail = F.shape[2:]
     Ft, St = _tail_first(F), _tail_first(S)
     phi = Ft[..., i[:, None], i[None, :]] * (j[:, None] == j[None, :])
     A5 = phi @ CC5 @ np.swapaxes(phi, -1, -2)
     A5 += (i[:, None] == i[None, :]) * St[..., j[:, None], j[None, :]]
-    A = np.zeros((3, 3, 3, 3, *tail))
-    A[i[:, None], j[:, None], i[None, :], j[None, :]] = np.moveaxis(A5, (-2, -1), (0, 1))
-    return A
+    return _full_tangent(np.moveaxis(A5, (-2, -1), (0, 1)))
 
 
 @dataclass(frozen=True)
@@ -194,6 +211,18 @@ class Model:
     def volumetric(self, F, tangent: bool = True):
         """Volumetric measure ``g`` [-], ``dg/dF`` and ``d2g/dF2`` (``None`` without tangent)."""
         raise NotImplementedError
+
+    def deviatoric_active(self, F, tangent: bool = True):
+        """:meth:`deviatoric` with the tangent on the active components only, ``(5, 5, ...)``
+        in the order ``(0,0), (0,1), (1,0), (1,1), (2,2)`` of ``(i, J)`` (the components
+        the 2D assembly uses)."""
+        W, P, A = self.deviatoric(F, tangent)
+        return W, P, (None if A is None else restrict_tangent(A))
+
+    def volumetric_active(self, F, tangent: bool = True):
+        """:meth:`volumetric` with ``d2g/dF2`` on the active components only, ``(5, 5, ...)``."""
+        g, G, dG = self.volumetric(F, tangent)
+        return g, G, (None if dG is None else restrict_tangent(dG))
 
     def energy(self, F):
         """Total strain energy density [J/m^3] (displacement formulation)."""
@@ -338,14 +367,18 @@ def _eigh2(a, b, d):
     return m - rho, m + rho, np.stack([-sn, cs]), np.stack([cs, sn])
 
 
-def _log_volumetric(F, tangent: bool = True):
-    """``g = ln J`` with ``dg/dF = F^-T`` and ``d2g/dF2 = -F^-1_Jk F^-1_Li``."""
+def _log_volumetric(F, tangent: bool = True, active: bool = False):
+    """``g = ln J`` with ``dg/dF = F^-T`` and ``d2g/dF2 = -F^-1_Jk F^-1_Li`` (on the active
+    components only, ``(5, 5, ...)``, with ``active``)."""
     Finv, J = inv3(F)
     if np.any(J <= 0.0):
         raise _inverted()
     G = np.swapaxes(Finv, 0, 1)
     if not tangent:
         return np.log(J), G, None
+    if active:
+        i, j = _ACT_I, _ACT_J
+        return np.log(J), G, -Finv[j[:, None], i[None, :]] * Finv[j[None, :], i[:, None]]
     dG = -np.einsum("Jk...,Li...->iJkL...", Finv, Finv)
     return np.log(J), G, dG
 
@@ -377,6 +410,16 @@ class HenckyModel(Model):
     off-diagonal divided difference :math:`(S_b - S_a)/(c_b - c_a)` is evaluated in closed
     form, :math:`(\\mu \\, d / \\operatorname{expm1}(d) - T_a) / (c_a c_b)` with
     :math:`d = \\ln(c_b / c_a)`, which is exact to round-off also for equal stretches.
+    In axisymmetry and plane strain the hoop direction :math:`N_3` is principal, so only the
+    in-plane pair contributes a divided difference, and the pushed-forward tangent on the
+    active components is a sum of outer products of :math:`(F N_a) \\otimes N_b`:
+
+    .. math:: A = \\sum_{a,b} D_{ab} \\, u_a \\otimes u_b + Q_{12} \\, t \\otimes t
+              + \\delta_{ik} S_{JL}, \\quad u_a = (F N_a) \\otimes N_a, \\quad
+              t = (F N_1) \\otimes N_2 + (F N_2) \\otimes N_1
+
+    with :math:`D_{ab} = 2 \\partial S_a / \\partial c_b` and :math:`Q_{12}` the divided
+    difference.
     """
 
     mu: float
@@ -387,47 +430,66 @@ class HenckyModel(Model):
         return self.mu
 
     def deviatoric(self, F, tangent: bool = True):
+        W, P, A5 = self.deviatoric_active(F, tangent)
+        return W, P, _full_tangent(A5)
+
+    def deviatoric_active(self, F, tangent: bool = True):
         tail = F.shape[2:]
-        C = np.einsum("kI...,kJ...->IJ...", F, F)
-        # the (r, z) block and the hoop/out-of-plane direction decouple in C
-        c = np.empty((3, *tail))
-        N = np.zeros((3, 3, *tail))  # N[a, I]
-        c[0], c[1], N[0, :2], N[1, :2] = _eigh2(C[0, 0], C[0, 1], C[1, 1])
-        c[2] = C[2, 2]
+        f = F[:2, :2]
+        # the (r, z) block and the hoop direction decouple in C
+        C00 = f[0, 0] ** 2 + f[1, 0] ** 2
+        C01 = f[0, 0] * f[0, 1] + f[1, 0] * f[1, 1]
+        C11 = f[0, 1] ** 2 + f[1, 1] ** 2
+        c0, c1, n0, n1 = _eigh2(C00, C01, C11)
+        F33 = F[2, 2]
+        c = np.stack([c0, c1, F33**2])
         if np.any(c <= 0.0):
             raise _inverted()
-        N[2, 2] = 1.0
         x = np.log(c)
         T = self.mu * (x - x.mean(axis=0))  # principal Kirchhoff-like stress, dev part
         W = 0.25 * np.einsum("a...,a...->...", T, T) / self.mu
         S_a = T / c
-        S = np.einsum("a...,aI...,aJ...->IJ...", S_a, N, N)
+        # S = sum_a S_a N_a x N_a: the in-plane block and the hoop entry
+        S2 = S_a[0] * n0[:, None] * n0[None, :] + S_a[1] * n1[:, None] * n1[None, :]
+        P = np.zeros((3, 3, *tail))
+        P[:2, :2] = np.einsum("iI...,IJ...->iJ...", f, S2)
+        P[2, 2] = F33 * S_a[2]
         if not tangent:
-            return W, np.einsum("iI...,IJ...->iJ...", F, S), None
-        # 2 dS_a / dc_b
-        D = (
-            2.0 * self.mu * _bcast(_EYE - 1.0 / 3.0, tail) / (c[:, None] * c[None, :])
-            - 2.0 * _bcast(_EYE, tail) * (S_a / c)[:, None]
-        )
-        # divided differences (S_b - S_a)/(c_b - c_a), exact at c_a = c_b
-        d = x[None, :] - x[:, None]
+            return W, P, None
+        # 2 dS_a / dc_b (the principal part of the material tangent)
+        cc = c[:, None] * c[None, :]
+        D = 2.0 * self.mu * _bcast(_EYE - 1.0 / 3.0, tail) / cc
+        D[[0, 1, 2], [0, 1, 2]] -= 2.0 * S_a / c
+        # the in-plane divided difference (S_1 - S_0)/(c_1 - c_0), exact at c_0 = c_1; the
+        # pairs with the hoop direction have no active components
+        d = x[1] - x[0]
         with np.errstate(invalid="ignore", divide="ignore"):
             psi = np.where(d == 0.0, 1.0, d / np.where(d == 0.0, 1.0, np.expm1(d)))
-        Q = (self.mu * psi - T[:, None]) / (c[:, None] * c[None, :])
-        # material tangent on the active components: m[..., a, b, c] = (N_a x N_b)_c
-        Nt = _tail_first(N)
-        m = Nt[..., :, None, _ACT_I] * Nt[..., None, :, _ACT_J]
-        diag = m[..., [0, 1, 2], [0, 1, 2], :]
-        CC5 = np.swapaxes(diag, -1, -2) @ _tail_first(D) @ diag
-        mo = m.reshape((*tail, 9, 5))
-        moT = np.swapaxes(m, -3, -2).reshape((*tail, 9, 5))
-        q = _tail_first(Q * (1.0 - _bcast(_EYE, tail))).reshape((*tail, 9, 1))
-        CC5 += np.swapaxes(mo * q, -1, -2) @ (mo + moT)
-        P = np.einsum("iI...,IJ...->iJ...", F, S)
-        return W, P, _push_material_tangent(F, S, CC5)
+        Q = (self.mu * psi - T[0]) / cc[0, 1]
+        # pushed forward: N_a x N_b -> (F N_a) x N_b on the in-plane components (i, J)
+        w0 = np.einsum("iI...,I...->i...", f, n0)
+        w1 = np.einsum("iI...,I...->i...", f, n1)
+        u0 = (w0[:, None] * n0[None, :]).reshape(4, *tail)
+        u1 = (w1[:, None] * n1[None, :]).reshape(4, *tail)
+        t = (w0[:, None] * n1[None, :] + w1[:, None] * n0[None, :]).reshape(4, *tail)
+        X0 = D[0, 0] * u0 + D[0, 1] * u1
+        X1 = D[1, 0] * u0 + D[1, 1] * u1
+        A5 = np.empty((5, 5, *tail))
+        A5[:4, :4] = u0[:, None] * X0[None, :] + u1[:, None] * X1[None, :]
+        A5[:4, :4] += Q * (t[:, None] * t[None, :])
+        # the geometric part delta_ik S_JL
+        A5[:2, :2] += S2
+        A5[2:4, 2:4] += S2
+        A5[:4, 4] = F33 * (D[2, 0] * u0 + D[2, 1] * u1)
+        A5[4, :4] = A5[:4, 4]
+        A5[4, 4] = D[2, 2] * F33**2 + S_a[2]
+        return W, P, A5
 
     def volumetric(self, F, tangent: bool = True):
         return _log_volumetric(F, tangent)
+
+    def volumetric_active(self, F, tangent: bool = True):
+        return _log_volumetric(F, tangent, active=True)
 
 
 @dataclass(frozen=True)
@@ -462,8 +524,7 @@ class MooneyRivlinModel(Model):
     def shear_modulus(self) -> float:
         return 2.0 * (self.C10 + self.C01)
 
-    def deviatoric(self, F, tangent: bool = True):
-        tail = F.shape[2:]
+    def deviatoric_active(self, F, tangent: bool = True):
         a, b = self.C10, self.C01
         C = np.einsum("kI...,kJ...->IJ...", F, F)
         B = np.einsum("iK...,jK...->ij...", F, F)
@@ -488,33 +549,35 @@ class MooneyRivlinModel(Model):
             return W, P, None
         # the tangent on the active (in-plane + hoop) components only: 25 of 81 entries
         i, j = _ACT_I, _ACT_J
-        ci, cj = i[:, None], j[:, None]  # row index a = (i, J)
-        ri, rj = i[None, :], j[None, :]  # column index b = (k, L)
         d15, d25, dJ5 = d1[i, j], d2[i, j], dJ[i, j]
-        dik, djl, dd2 = invariant_hessians(F, C, B, I1, i, j)
+        # neo-Hooke (C01 = 0) has no I2 term: its Hessian is not needed
+        dik, djl, dd2 = invariant_hessians(F, C, B, I1, i, j, second=b != 0.0)
         ddJ = det_hessian(Finv, J, i, j)
         A5 = (
             W1 * 2.0 * dik * djl
-            + W2 * dd2
+            + (W2 * dd2 if dd2 is not None else 0.0)
             + WJ * ddJ
             + W1J * (d15[:, None] * dJ5[None, :] + dJ5[:, None] * d15[None, :])
             + W2J * (d25[:, None] * dJ5[None, :] + dJ5[:, None] * d25[None, :])
             + WJJ * dJ5[:, None] * dJ5[None, :]
         )
-        A = np.zeros((3, 3, 3, 3, *tail))
-        A[ci, cj, ri, rj] = A5
-        return W, P, A
+        return W, P, A5
+
+    def deviatoric(self, F, tangent: bool = True):
+        W, P, A5 = self.deviatoric_active(F, tangent)
+        return W, P, _full_tangent(A5)
 
     def volumetric(self, F, tangent: bool = True):
+        g, G, dG5 = self.volumetric_active(F, tangent)
+        return g, G, _full_tangent(dG5)
+
+    def volumetric_active(self, F, tangent: bool = True):
         Finv, J = inv3(F)
         G = J * np.swapaxes(Finv, 0, 1)
         if not tangent:
             return J - 1.0, G, None
         # d2J/dF2 on the active components only (25 of 81 entries, as the deviatoric tangent)
-        i, j = _ACT_I, _ACT_J
-        dG = np.zeros((3, 3, 3, 3, *F.shape[2:]))
-        dG[i[:, None], j[:, None], i[None, :], j[None, :]] = det_hessian(Finv, J, i, j)
-        return J - 1.0, G, dG
+        return J - 1.0, G, det_hessian(Finv, J, _ACT_I, _ACT_J)
 
 
 def model_for(material) -> Model:

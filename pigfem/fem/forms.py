@@ -57,11 +57,6 @@ def _restrict(P, A=None):
     return P5, A[_ROWS, _COLS][:, _ROWS, _COLS]
 
 
-def _restrict_tangent(A):
-    """Active 5 x 5 block of a tangent ``(3, 3, 3, 3, ...)``."""
-    return A[_ROWS, _COLS][:, _ROWS, _COLS]
-
-
 def scatter_vector(dofs, values, n):
     """Sum element vectors ``values[a, e]`` at global indices ``dofs[a, e]`` into length n."""
     return np.bincount(dofs.ravel(), weights=values.ravel(), minlength=n)
@@ -205,9 +200,9 @@ class SolidForms:
             self.wdx = ubasis.dx
         self.x = x
         self.B = _virtual_gradients(ubasis, r, kinematics)
-        # batched-matmul layouts of B: (E, q, a, c) and (E, a, q*c)
+        # batched-matmul layouts of B: (E, q, c, a) and (E, a, q*c)
         nb, _, ne, nq = self.B.shape
-        self._Bq = np.ascontiguousarray(self.B.transpose(2, 3, 0, 1))
+        self._BqT = np.ascontiguousarray(self.B.transpose(2, 3, 1, 0))
         self._Bflat = np.ascontiguousarray(self.B.transpose(2, 0, 3, 1)).reshape(ne, nb, nq * 5)
         self.udofs = ubasis.element_dofs
         self.nu = ubasis.N
@@ -285,11 +280,12 @@ class SolidForms:
         if not tangent:
             return f, None, energy
         # K_e = sum_q B^T (w A) B as batched matrix products (much faster than einsum)
+        # ((w A) B)[E, q, c, b] stacks over (q, c) without a copy, so the sum over the
+        # quadrature points is the second product with B flattened the same way
         Aw = np.ascontiguousarray((A55 * w).transpose(2, 3, 0, 1))  # (E, q, c, d)
-        BA = np.matmul(self._Bq, Aw)  # (E, q, a, d)
-        ne, nq, nb, _ = BA.shape
-        BAflat = BA.transpose(0, 2, 1, 3).reshape(ne, nb, nq * 5)
-        kuu = np.matmul(BAflat, self._Bflat.transpose(0, 2, 1)).transpose(1, 2, 0)
+        AB = np.matmul(Aw, self._BqT)  # (E, q, c, b)
+        ne, nq, _, nb = AB.shape
+        kuu = np.matmul(self._Bflat, AB.reshape(ne, nq * 5, nb)).transpose(1, 2, 0)
         values = [kuu]
         if self.mixed:
             kup = np.einsum("acEq,cEq,bEq,Eq->abE", self.B, G5, self.Np, w)
@@ -314,8 +310,8 @@ class SolidForms:
     def _material(self, model, F, x, tangent):
         # restrict to the active components before summing: the tangent sums then touch
         # 25 instead of 81 entries per quadrature point
-        W, Pd, Ad = model.deviatoric(F, tangent)
-        g, G, dG = model.volumetric(F, tangent)
+        W, Pd, Ad = model.deviatoric_active(F, tangent)
+        g, G, dG = model.volumetric_active(F, tangent)
         G5 = _restrict(G)
         if not self.mixed:
             model._require_compressible()
@@ -323,14 +319,12 @@ class SolidForms:
             P5 = _restrict(Pd) + K * g * G5
             A55 = None
             if tangent:
-                A55 = _restrict_tangent(Ad) + K * (
-                    G5[:, None] * G5[None, :] + g * _restrict_tangent(dG)
-                )
+                A55 = Ad + K * (G5[:, None] * G5[None, :] + g * dG)
             return P5, A55, None, None, None, W + 0.5 * K * g**2
         p = self.pressure_qp(x)
         K = self.model_bulk(model)
         P5 = _restrict(Pd) + p * G5
-        A55 = _restrict_tangent(Ad) + p * _restrict_tangent(dG) if tangent else None
+        A55 = Ad + p * dG if tangent else None
         W = W + p * g - (0.5 * p**2 / K if np.isfinite(K) else 0.0)
         return P5, A55, g, G5, p, W
 

@@ -13,6 +13,7 @@ from pigfem.fem.constitutive import (
     MooneyRivlinModel,
     StVenantKirchhoffModel,
     model_for,
+    restrict_tangent,
 )
 from pigfem.fem.forms import ACTIVE
 
@@ -58,6 +59,25 @@ def fd_check(model, F, h=1e-6):
 def test_stress_and_tangent_match_finite_differences(model, plane):
     ep, ea = fd_check(model, random_F(plane))
     assert ep < FD_TOL and ea < FD_TOL
+
+
+@pytest.mark.parametrize("model", MODELS, ids=IDS)
+@pytest.mark.parametrize("plane", [False, True], ids=["axisymmetric", "plane_strain"])
+def test_active_tangents_are_the_active_block_of_the_full_ones(model, plane):
+    # the assembly uses the active entry points; everything else the full tangent
+    F = random_F(plane, seed=3)
+    W, P, A = model.deviatoric(F)
+    W5, P5, A5 = model.deviatoric_active(F)
+    g, G, dG = model.volumetric(F)
+    g5, G5, dG5 = model.volumetric_active(F)
+    scale = np.abs(A).max()
+    assert np.allclose(W5, W, rtol=0.0, atol=ROUND_OFF * np.abs(W).max())
+    assert np.allclose(P5, P, rtol=0.0, atol=ROUND_OFF * np.abs(P).max())
+    assert np.allclose(A5, restrict_tangent(A), rtol=0.0, atol=ROUND_OFF * scale)
+    assert np.allclose(g5, g, rtol=0.0, atol=ROUND_OFF) and np.allclose(G5, G, atol=ROUND_OFF)
+    assert np.allclose(dG5, restrict_tangent(dG), rtol=0.0, atol=ROUND_OFF)
+    # a residual evaluation builds no tangent
+    assert model.deviatoric_active(F, tangent=False)[2] is None
 
 
 @pytest.mark.parametrize("model", MODELS, ids=IDS)
