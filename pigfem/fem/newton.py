@@ -64,6 +64,9 @@ class NewtonOptions:
         Print the residual norm, energy and step length of every iteration.
     callback : callable, optional
         Called as ``callback(info)`` with a dict ``iteration, rnorm, energy, eta, label``.
+    min_iterations : int
+        Iterations taken before convergence may be declared: with a loose ``rtol`` a
+        start whose constraint residual is already below it would otherwise not move.
     """
 
     rtol: float = RTOL
@@ -74,10 +77,13 @@ class NewtonOptions:
     divergence: float = 1e8
     verbose: bool = False
     callback: Callable[[dict], None] | None = None
+    min_iterations: int = 0
 
     def __post_init__(self):
         if not (self.rtol > 0 and self.etol > 0 and self.max_iter >= 1):
             raise InputError("NewtonOptions: rtol, etol > 0 and max_iter >= 1 required")
+        if not 0 <= self.min_iterations <= self.max_iter:
+            raise InputError("NewtonOptions: need 0 <= min_iterations <= max_iter")
 
 
 @dataclass(frozen=True)
@@ -310,7 +316,7 @@ def newton(fun, z0, options: NewtonOptions = DEFAULT_OPTIONS, label: str = "") -
         ens.append(en)
         _report(options, {"iteration": k, "rnorm": rn, "energy": en, "eta": eta, "label": label})
         energy_ok = k > 0 and en <= options.etol * e0
-        if rn <= options.rtol and (k == 0 or energy_ok):
+        if rn <= options.rtol and (k == 0 or energy_ok) and k >= options.min_iterations:
             return NewtonResult(z, True, k, tuple(res), tuple(ens))
         if k >= 2 and energy_ok and rn <= STALL_RTOL and rn > 0.1 * res[-2]:
             return NewtonResult(z, True, k, tuple(res), tuple(ens), "round-off floor")

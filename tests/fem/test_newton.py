@@ -70,6 +70,18 @@ def test_continuation_reaches_end_and_records_steps():
     assert all(s.iterations >= 1 for s in path.steps)
 
 
+def test_min_iterations_moves_a_start_below_a_loose_tolerance():
+    # z = 1.995 meets rtol 1e-2 at once (|r| / t = 7.5e-3): it is accepted as it stands unless
+    # one iteration is required
+    loose = NewtonOptions(rtol=1e-2, etol=1e-2)
+    assert newton(cubic(), np.array([1.995]), loose).iterations == 0
+    out = newton(cubic(), np.array([1.995]), NewtonOptions(rtol=1e-2, etol=1e-2, min_iterations=1))
+    assert out.converged and out.iterations == 1
+    assert abs(out.z[0] - 2.0) < abs(1.995 - 2.0) / 10.0
+    with pytest.raises(InputError):
+        NewtonOptions(max_iter=3, min_iterations=4)
+
+
 def test_singular_matrix_and_bad_options():
     with pytest.raises(ConvergenceError, match="singular"):
         sparse_solve(sparse.csr_matrix((2, 2)), np.ones(2))

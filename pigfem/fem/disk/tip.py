@@ -37,6 +37,11 @@ _MIN_STEP = 1.0 / 512.0
 #: rim centre (d r_max / d u_centre); below, it is near the turn from its first outward
 #: motion, where its displacement is a poor control parameter
 _HANDOVER_SLOPE = 0.1
+#: Newton tolerances of the rim-centre drives that only lead the first target towards the
+#: hand-over (their state is never a result): a residual of 1 % of the load's scale moves
+#: the outermost point by about 1 % of the move, well inside the error of the secant
+#: estimate the state serves, and saves the last, quadratic iterations
+_LEAD_RTOL, _LEAD_ETOL = 1e-2, 1e-4
 
 
 @dataclass(frozen=True)
@@ -244,14 +249,22 @@ class DiskModel(DiskFEM):
             progress=progress,
         )
 
-    def _drive(self, dof, goal, converged, opts):
+    def _drive(self, dof, goal, converged, opts, lead: bool = False):
         """Drive ``dof`` to ``goal`` [m] from the last converged state (unloaded if none).
 
         The whole move is tried in one step (halved on failure), predicted along the secant
         of two converged states or, from one, by the tangent step of the bordered Newton.
+        With ``lead`` the Newton tolerances are those of a state that only leads towards
+        the target (``_LEAD_RTOL``).
         """
+        from dataclasses import replace
+
         from pigfem.fem.newton import StepOptions
 
+        if lead:
+            loose = {"rtol": max(opts.rtol, _LEAD_RTOL), "etol": max(opts.etol, _LEAD_ETOL)}
+            # at least one iteration: the moved constraint alone may lie below the loose rtol
+            opts = replace(opts, **loose, min_iterations=max(opts.min_iterations, 1))
         start = converged[-1] if converged else None
         sol = self.problem.solve_controlled(
             dof,
@@ -290,8 +303,9 @@ class DiskModel(DiskFEM):
         """
         d = self.disk
         if not converged:
-            sol, steps, its = self._drive(self.control_dof, -(d.rs - r_pipe), (), opts)
-            sol, k, it = self._drive_outermost_secant(sol, r_pipe, target, done, opts)
+            # the corner moves outward first: these rim-centre states only lead the way
+            sol, steps, its = self._drive(self.control_dof, -(d.rs - r_pipe), (), opts, True)
+            sol, k, it = self._drive_outermost_secant(sol, r_pipe, target, done, opts, True)
             return sol, steps + k, its + it
         sol = converged[-1]
         if len(converged) < 2 or self._handover_slope(converged) < _HANDOVER_SLOPE:
@@ -309,22 +323,30 @@ class DiskModel(DiskFEM):
         predicted along the secant of ``path`` (its tangent from one state).
 
         Returns ``(state, steps, iterations, done)``: ``done`` when the driven point is still
-        the outermost one and the rim centre moved inward with it; otherwise ``state`` is
-        the converged state nearby (the rim centre moved inward) or ``None``.
+        the outermost one and the rim centre moved with it (inward, or back outward where
+        the point had overshot the pipe); otherwise ``state`` is the converged state nearby
+        (the rim centre moved with the point) or ``None``.
         """
-        u_c0 = float(path[-1].x[self.control_dof])
-        dof, r_ref = self._outermost_dof(path[-1].x)
+        x0 = path[-1].x
+        u_c0 = float(x0[self.control_dof])
+        dof, r_ref = self._outermost_dof(x0)
         try:
             new, k, it = self._drive(dof, r_pipe - r_ref, path, opts)
         except ConvergenceError:
             return None, 0, 0, False
-        inward = float(new.x[self.control_dof]) <= u_c0
-        if inward and self._outermost_dof(new.x)[0] == dof:
+        # the rim centre follows the driven point on the branch the sweep is on
+        along = (float(new.x[self.control_dof]) - u_c0) * (r_pipe - self.outermost_radius(x0))
+        if along >= 0.0 and self._outermost_dof(new.x)[0] == dof:
             return new, k, it, True
-        return (new if inward else None), k, it, False
+        return (new if along >= 0.0 else None), k, it, False
 
-    def _drive_outermost_secant(self, sol, r_pipe, target, done, opts):
-        """Drive the rim centre until the outermost point sits on the pipe (secant)."""
+    def _drive_outermost_secant(self, sol, r_pipe, target, done, opts, lead=False):
+        """Drive the rim centre until the outermost point sits on the pipe (secant).
+
+        With ``lead`` (first target) the moves before the hand-over to the outermost point
+        only lead towards it: their states are converged to the lead tolerances and, should
+        one already lie on the pipe, polished to the full ones.
+        """
         d = self.disk
         goal = (
             float(sol.x[self.control_dof]) - (self.outermost_radius(sol.x) - r_pipe) / self._slope
@@ -332,19 +354,25 @@ class DiskModel(DiskFEM):
         # the corrections move the rim centre back and forth along one path: each starts on
         # the secant of the last two states of that path, a free predictor
         path = [sol]
-        sol, n_steps, n_iter = self._drive(self.control_dof, goal, path, opts)
+        sol, n_steps, n_iter = self._drive(self.control_dof, goal, path, opts, lead)
         path = [path[-1], sol]
         prev, wrong_way, direct = None, 0, True
         for _ in range(_MAX_OVERSIZE_CORRECTIONS):
             u_c = float(sol.x[self.control_dof])
             miss = self.outermost_radius(sol.x) - r_pipe
             if abs(miss) <= _OUTERMOST_RTOL * d.rs:
-                return sol, n_steps, n_iter
+                if not lead:
+                    return sol, n_steps, n_iter
+                # a leading state on the pipe: converge it fully where it is, then re-check
+                lead = False
+                sol, k, it = self._drive(self.control_dof, u_c, [sol], opts)
+                n_steps, n_iter = n_steps + k, n_iter + it
+                continue
             if direct and self._handover_slope(path) >= _HANDOVER_SLOPE:
                 # the corner has turned inward: drive it onto the pipe itself, from this
                 # state's tangent (the secant of the corner's values along the rim-centre
                 # path is a poor predictor so close to the turn)
-                direct = False
+                direct = lead = False
                 new, k, it, ok = self._drive_direct([sol], r_pipe, opts)
                 n_steps, n_iter = n_steps + k, n_iter + it
                 if ok:
@@ -364,7 +392,7 @@ class DiskModel(DiskFEM):
                         )
             prev = (u_c, miss)
             # a correction is a short move from a converged state: one step usually does
-            sol, k, it = self._drive(self.control_dof, u_c - miss / self._slope, path, opts)
+            sol, k, it = self._drive(self.control_dof, u_c - miss / self._slope, path, opts, lead)
             path = [path[-1], sol]
             n_steps, n_iter = n_steps + k, n_iter + it
         raise ConvergenceError(

@@ -96,6 +96,23 @@ def test_outermost_point_on_the_pipe(disk, model, sweep):
         assert p.rim_dr > 0 and p.rim_dz < 0 and p.rim_rotation > 0
 
 
+#: the oversize control's budget on the thesis's curve (0.25 % steps to 7 %): Newton
+#: iterations per target at most, and on average
+MAX_TARGET_ITERATIONS, MEAN_TARGET_ITERATIONS = 15, 6
+
+
+@pytest.mark.parametrize("material", ["hencky", "mooney-rivlin"])
+def test_thesis_curve_needs_few_newton_iterations_per_target(disk, material):
+    # the default mesh and the 28 targets of the Fcirc curve: the first target (where the
+    # rim corner first moves outward) is the hardest
+    from pigfem.core.inputs import material_from
+
+    model = DiskModel(disk, material_from(material), TipLoad(MU))
+    its = model.sweep(0.25 * np.arange(1, 29)).column("newton_iterations")
+    assert its.max() <= MAX_TARGET_ITERATIONS
+    assert its.mean() <= MEAN_TARGET_ITERATIONS
+
+
 def test_load_point_measure(disk, model):
     sw = model.sweep([1.0], measure="load_point")
     p = sw.points[0]
