@@ -21,7 +21,7 @@ def _modules():
 def test_all_resolves(name):
     if name.endswith("__main__"):
         pytest.skip("a __main__ module runs the CLI when imported")
-    if name == "pigfem.report.render":
+    if name in ("pigfem.report.render", "pigfem.report.render_studies"):
         pytest.importorskip("pyvista")
     mod = importlib.import_module(name)
     exported = getattr(mod, "__all__", None)

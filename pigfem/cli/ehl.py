@@ -1,4 +1,5 @@
-"""``pigfem ehl`` and ``pigfem stribeck``: the Winkler soft-EHL lubrication model."""
+"""``pigfem ehl`` and ``pigfem stribeck``: the Winkler soft-EHL lubrication model, and the
+Stribeck curve of the lubricated FE disk (``stribeck --model fe``)."""
 
 from __future__ import annotations
 
@@ -18,27 +19,40 @@ from pigfem.cli.common import (
     whole,
     young_from_args,
 )
+from pigfem.cli.types import MAX_FWALL, MAX_KS, MAX_ROUGHNESS, MAX_VISCOSITY
 from pigfem.core.errors import InputError
 from pigfem.core.inputs import MAX_MODULUS
 
-#: the largest wall force the EHL flags take [N/m]: 1 MN per metre of circumference, over
-#: 2000 times thesis Table 5.1's 410 N/m and beyond any elastomer sealing disk
-MAX_FWALL = 1.0e6
 #: footprint nodes: from a resolved film (the Reynolds solve needs a few dozen) to a mesh
 #: whose banded solves still take seconds
 NODES = (20, 20_000)
-#: largest Greenwood-Williamson number Ks accepted [-]: real surfaces lie near 0.03-0.05
-#: (Greenwood and Williamson, Proc. R. Soc. A 295, 1966); thesis Table 5.1 has 0.0115
-MAX_KS = 1.0
-#: roughest wall accepted [m]: a wall whose roughness sigma is above 1 mm is no sealing
-#: surface (thesis Table 5.1: 6.7 um)
-MAX_ROUGHNESS = 1e-3
-#: most viscous lubricant accepted [Pa s]: above heavy bitumen (about 1e5)
-MAX_VISCOSITY = 1e6
-#: speeds of a Stribeck curve at most (each is one EHL solve)
+#: footprint nodes of a Winkler Stribeck curve unless ``--nodes`` says otherwise
+STRIBECK_NODES = 400
+#: speeds of a Stribeck curve at most (each is one EHL solve, or one continuation step of
+#: the FE disk)
 MAX_POINTS = 2000
+#: the Stribeck models: the Winkler film on the analytical footprint (thesis Ch. 5) and
+#: the film on the deformed FE disk
+STRIBECK_MODELS = ("winkler", "fe")
+#: the flags only the Winkler model takes, as (attribute, flag); each None unless given
+WINKLER_STRIBECK_FLAGS = (
+    ("fwall", "--fwall"),
+    ("from_wall_force", "--from-wall-force"),
+    ("beta", "--beta"),
+    ("wall_mu", "--wall-mu"),
+    ("nodes", "--nodes"),
+)
 
-__all__ = ["add_ehl", "add_stribeck", "run_ehl", "run_stribeck"]
+__all__ = [
+    "MAX_FWALL",
+    "MAX_KS",
+    "MAX_ROUGHNESS",
+    "MAX_VISCOSITY",
+    "add_ehl",
+    "add_stribeck",
+    "run_ehl",
+    "run_stribeck",
+]
 
 
 def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
@@ -60,7 +74,7 @@ def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
         "--oversize",
         type=positive("--oversize"),
         default=1.0,
-        help="oversize for --from-wall-force [%%] (1)",
+        help="oversize for --from-wall-force, the disk's with stribeck --model fe [%%] (1)",
     )
     g.add_argument(
         "--wall-mu",
@@ -72,7 +86,8 @@ def _add_ehl_flags(p: argparse.ArgumentParser) -> None:
         "--chamfer",
         type=finite("--chamfer", 0.0, 1.0),
         default=None,
-        help="chamfer length [m] (0.005; the disk's with --from-wall-force)",
+        help="chamfer length [m] (0.005; the disk's with --from-wall-force and stribeck "
+        "--model fe)",
     )
     g.add_argument(
         "--E",
@@ -238,7 +253,21 @@ def _ehl_inputs(args, params) -> dict:
 
 
 def add_stribeck(sub) -> None:
-    p = sub.add_parser("stribeck", help="Winkler-EHL Stribeck curve (thesis Fig. 5.7)")
+    from pigfem.cli.fe_ehl import add_fe_stribeck_flags
+
+    p = sub.add_parser(
+        "stribeck",
+        help="Stribeck curve mu(speed): Winkler-EHL (thesis Fig. 5.7) or the lubricated FE disk",
+    )
+    p.add_argument(
+        "--model",
+        choices=STRIBECK_MODELS,
+        default="winkler",
+        help="winkler: the Winkler film on the analytical footprint (thesis Ch. 5); fe: "
+        "the film on the deformed FE disk in the pipe by speed continuation from the dry "
+        "contact (needs --disk; --oversize, --chamfer, --clamping set its state) "
+        "(default winkler)",
+    )
     p.add_argument(
         "--speed-min", type=positive("--speed-min", MAX_SPEED), default=1e-3, help="[m/s]"
     )
@@ -252,7 +281,15 @@ def add_stribeck(sub) -> None:
         help=f"speeds, log-spaced (2 to {MAX_POINTS})",
     )
     _add_ehl_flags(p)
-    p.add_argument("--plot", metavar="FILE.png", default=None, help="log-log plot of mu")
+    # None marks "not given", so that the FE model can refuse it
+    p.set_defaults(nodes=None)
+    add_fe_stribeck_flags(p)
+    p.add_argument(
+        "--plot",
+        metavar="FILE.png",
+        default=None,
+        help="plot of mu (winkler: log-log against eta u/Fwall; fe: against the speed)",
+    )
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_stribeck)
 
@@ -260,15 +297,25 @@ def add_stribeck(sub) -> None:
 def run_stribeck(args) -> int:
     import numpy as np
 
+    from pigfem.cli.fe_ehl import FE_STRIBECK_FLAGS, run_fe_stribeck
     from pigfem.lubrication import plot_stribeck, stribeck
 
     if args.points < 2 or not args.speed_max > args.speed_min:
         raise InputError("need --points >= 2 and --speed-max > --speed-min")
+    other = WINKLER_STRIBECK_FLAGS if args.model == "fe" else FE_STRIBECK_FLAGS
+    given = [flag for attr, flag in other if getattr(args, attr) not in (None, False)]
+    if given:
+        raise InputError(
+            f"stribeck --model {args.model} does not take {', '.join(given)} "
+            f"(flags of --model {'winkler' if args.model == 'fe' else 'fe'})"
+        )
     if args.plot:
         check_output(args.plot, "--plot", (".png", ".pdf", ".svg"))
-    params = _ehl_params(args)
     speeds = np.geomspace(args.speed_min, args.speed_max, args.points)
-    curve = stribeck(params, speeds, n_nodes=args.nodes)
+    if args.model == "fe":
+        return run_fe_stribeck(args, speeds)
+    params = _ehl_params(args)
+    curve = stribeck(params, speeds, n_nodes=args.nodes or STRIBECK_NODES)
     if args.plot:
         plot_stribeck(curve, args.plot)
     payload = {**curve.to_dict(), "plot": args.plot}

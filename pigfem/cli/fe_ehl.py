@@ -26,10 +26,29 @@ from pigfem.cli.common import (
     whole,
     young_from_args,
 )
-from pigfem.cli.ehl import MAX_FWALL, MAX_KS, MAX_ROUGHNESS, MAX_VISCOSITY
+from pigfem.cli.types import MAX_FWALL, MAX_KS, MAX_ROUGHNESS, MAX_VISCOSITY
+from pigfem.core.errors import InputError
 from pigfem.core.inputs import MAX_MODULUS
 
-__all__ = ["add_fe_ehl", "run_fe_ehl"]
+__all__ = [
+    "FE_STRIBECK_FLAGS",
+    "add_fe_ehl",
+    "add_fe_stribeck_flags",
+    "lubricated_disk_from",
+    "plot_fe_stribeck",
+    "run_fe_ehl",
+    "run_fe_stribeck",
+]
+
+#: the flags only ``pigfem stribeck --model fe`` takes, as (attribute, flag); each is None
+#: (False for a switch) unless given, so that the Winkler model can refuse them
+FE_STRIBECK_FLAGS = (
+    ("disk", "--disk"),
+    ("clamping", "--clamping"),
+    ("material", "--material"),
+    ("size", "--size"),
+    ("no_progress", "--no-progress"),
+)
 
 
 def _film_flags(p, *, eta: float, sigma: float, Ks: float, mu_dry: float) -> None:
@@ -152,23 +171,7 @@ def run_fe_ehl(args) -> int:
         rows = [["h_min [m]", r.h_min], ["h_central [m]", r.h_central], ["mu [-]", r.mu]]
         rows += [["load [N/m]", r.load], ["iterations", r.iterations], ["dofs", r.dofs]]
     else:
-        from pigfem.core.inputs import material_from, material_name
-        from pigfem.fem.lubricated.disk import LubricatedDisk
-
-        disk = disk_from_args(args)
-        args.material = material_name(args.material)
-        material = material_from(args.material, young_from_args(args, "fem"), args.nu)
-        model = LubricatedDisk(
-            disk,
-            material,
-            args.oversize,
-            eta=args.viscosity,
-            sigma=args.sigma,
-            Ks=args.Ks,
-            mu_dry=args.mu_dry,
-            dp=args.dp,
-            size=args.size,
-        )
+        model = lubricated_disk_from(args, disk_from_args(args), eta=args.viscosity, Ks=args.Ks)
         report = _progress(args, f"fe-ehl disk: {model.dofs} DOFs, dry contact first ...")
         results = model.run(sorted(args.speed), progress=report)
         r = results[-1]
@@ -189,3 +192,136 @@ def run_fe_ehl(args) -> int:
     table = [[q.speed, q.mu, q.load, q.h_min, _fluid_share(q), q.iterations] for q in results]
     emit(args, payload, lambda: format_table(head, table))
     return 0
+
+
+def lubricated_disk_from(args, disk, *, eta: float, Ks: float):
+    """The lubricated FE disk of the flags: ``--material`` (normalized in ``args``), ``--E``,
+    ``--nu``, ``--oversize``, ``--sigma``, ``--mu-dry``, ``--dp`` and ``--size``; the
+    viscosity ``eta`` [Pa s] and the Greenwood-Williamson number ``Ks`` [-] are passed, as
+    ``fe-ehl disk`` and ``stribeck --model fe`` spell their flags differently."""
+    from pigfem.core.inputs import DEFAULT_MATERIAL, material_from, material_name
+    from pigfem.fem.lubricated.disk import LubricatedDisk
+
+    args.material = material_name(args.material or DEFAULT_MATERIAL)
+    material = material_from(args.material, young_from_args(args, "fem"), args.nu)
+    return LubricatedDisk(
+        disk,
+        material,
+        args.oversize,
+        eta=eta,
+        sigma=args.sigma,
+        Ks=Ks,
+        mu_dry=args.mu_dry,
+        dp=args.dp,
+        size=args.size,
+    )
+
+
+def add_fe_stribeck_flags(p) -> None:
+    """The FE disk's own flags of ``pigfem stribeck --model fe`` (the speeds, the film and
+    the material moduli are the Winkler model's flags); all None unless given."""
+    g = p.add_argument_group("FE disk (--model fe only)")
+    g.add_argument("--disk", default=None, help="thesis disk: bh-53, bh-62, bh-76, rosen-75, ...")
+    g.add_argument("--clamping", type=finite("--clamping"), help="clamping rate rp/rs [-]")
+    add_material_flags(g)
+    g.add_argument("--size", type=length("--size"), default=None, help="element size [m] (t/3)")
+    g.add_argument(
+        "--no-progress", action="store_true", help="no line per converged speed on stderr"
+    )
+    # None marks "not given", so that the Winkler model can refuse the flag
+    p.set_defaults(material=None)
+
+
+def run_fe_stribeck(args, speeds) -> int:
+    """``pigfem stribeck --model fe``: the Stribeck curve of the lubricated FE disk.
+
+    One continuation in speed from the dry pipe contact (solved first) through ``speeds``
+    [m/s], a progress line per converged speed on stderr.
+    """
+    from pigfem.core.inputs import disk_from
+
+    if args.disk is None:
+        raise InputError("stribeck --model fe needs --disk NAME (bh-53, bh-76, ...)")
+    t0 = time.perf_counter()
+    disk = disk_from(args.disk, chamfer=args.chamfer, clamping=args.clamping)
+    model = lubricated_disk_from(args, disk, eta=args.eta, Ks=args.ks)
+    report = _progress(
+        args,
+        f"stribeck (FE): {args.disk} at {args.oversize:g} % oversize, chamfer "
+        f"{disk.chamfer * 1e3:g} mm, {len(speeds)} speeds, {model.dofs} DOFs, "
+        "dry contact first ...",
+    )
+    results = model.run([float(u) for u in speeds], progress=report)
+    dry, _, dry_length, dry_time = model.dry_state()
+    fields = ("fwall", "ffriction", "h_min", "h_central", "fluid_share", "contact_length")
+    payload = {
+        "model": "fe",
+        "disk": args.disk,
+        "oversize_pct": float(args.oversize),
+        "chamfer": float(disk.chamfer),
+        "clamping": float(disk.clamping),
+        "material": args.material,
+        "speed": [r.speed for r in results],
+        "lubrication": [args.eta * r.speed / r.fwall for r in results],
+        "mu": [r.mu for r in results],
+        **{k: [float(getattr(r, k)) for r in results] for k in fields},
+        "iterations": [r.iterations for r in results],
+        "point_runtime_s": [r.runtime_s for r in results],
+        "mu_dry": float(args.mu_dry),
+        "dry": {"fwall": float(dry.fwall), "contact_length": float(dry_length)},
+        "dry_runtime_s": float(dry_time),
+        "dofs": int(model.dofs),
+        "runtime_s": time.perf_counter() - t0,
+        "plot": args.plot,
+    }
+    if args.plot:
+        title = (
+            f"FE soft-EHL Stribeck curve: {args.disk}, {args.oversize:g} % oversize, "
+            f"chamfer {disk.chamfer * 1e3:g} mm"
+        )
+        plot_fe_stribeck(results, args.plot, mu_dry=args.mu_dry, title=title)
+
+    def table() -> str:
+        head = ["speed [m/s]", "eta u/Fwall [m]", "mu", "fwall [N/m]", "h_min [m]"]
+        head += ["fluid share", "iterations"]
+        rows = [
+            [r.speed, lam, r.mu, r.fwall, r.h_min, r.fluid_share, r.iterations]
+            for r, lam in zip(results, payload["lubrication"], strict=True)
+        ]
+        return (
+            format_table(head, rows)
+            + f"\n\ndry contact: fwall {dry.fwall:.4g} N/m ({dry_time:.3g} s); "
+            f"{payload['runtime_s']:.3g} s in all, {model.dofs} DOFs"
+        )
+
+    emit(args, payload, table)
+    return 0
+
+
+def plot_fe_stribeck(results, path, *, mu_dry: float, title: str = ""):
+    """``mu`` of the lubricated FE disk and the film's share of the wall force against the
+    pig speed (log axis); ``results`` are :class:`~pigfem.fem.lubricated.disk.DiskEHL`
+    records; returns ``path``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    u = [r.speed for r in results]
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.semilogx(u, [r.mu for r in results], "ko-", ms=3, label="mu (FE disk)")
+    ax.axhline(mu_dry, color="r", lw=0.8, label="mu dry")
+    ax.set_xlabel("pig speed U [m/s]")
+    ax.set_ylabel("coefficient of friction mu [-]")
+    ax.grid(True, which="both", alpha=0.3)
+    share = ax.twinx()
+    share.semilogx(u, [r.fluid_share for r in results], "b--", label="film share of Fwall")
+    share.set_ylabel("film share of the wall force [-]", color="b")
+    lines = ax.get_legend_handles_labels()
+    more = share.get_legend_handles_labels()
+    ax.legend(lines[0] + more[0], lines[1] + more[1], fontsize=8, loc="lower left")
+    ax.set_title(title or "FE soft-EHL Stribeck curve", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

@@ -15,9 +15,13 @@ from pigfem.core.errors import InputError
 
 __all__ = [
     "MAX_CORRECTION",
+    "MAX_FWALL",
+    "MAX_KS",
     "MAX_LENGTH",
     "MAX_PRESSURE",
+    "MAX_ROUGHNESS",
     "MAX_SPEED",
+    "MAX_VISCOSITY",
     "correction_value",
     "finite",
     "length",
@@ -77,6 +81,18 @@ MAX_PRESSURE = 1.0e8
 #: largest correction factor of the wall force model's modulus [-]: the thesis's is 1.45; a
 #: model that needs ten times its modulus does not describe the disk
 MAX_CORRECTION = 10.0
+#: the largest wall force (line load) the lubrication flags take [N/m]: 1 MN per metre of
+#: circumference, over 2000 times thesis Table 5.1's 410 N/m and beyond any elastomer
+#: sealing disk
+MAX_FWALL = 1.0e6
+#: largest Greenwood-Williamson number Ks accepted [-]: real surfaces lie near 0.03-0.05
+#: (Greenwood and Williamson, Proc. R. Soc. A 295, 1966); thesis Table 5.1 has 0.0115
+MAX_KS = 1.0
+#: roughest wall accepted [m]: a wall whose roughness sigma is above 1 mm is no sealing
+#: surface (thesis Table 5.1: 6.7 um)
+MAX_ROUGHNESS = 1e-3
+#: most viscous lubricant accepted [Pa s]: above heavy bitumen (about 1e5)
+MAX_VISCOSITY = 1e6
 
 
 def positive(name: str, hi: float | None = None) -> Callable[[str], float]:

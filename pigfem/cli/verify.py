@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from pigfem.cli.common import check_folder, check_output, emit, format_table
+from pigfem.cli.common import MAX_SPEED, check_folder, check_output, emit, format_table, positive
 from pigfem.core.errors import InputError
 
 __all__ = [
@@ -284,6 +284,12 @@ def add_render(sub) -> None:
         help=f"disk material (disk, oversize-shapes; default {DEFAULT_MATERIAL}; hertz: linear)",
     )
     p.add_argument("--mu", type=float, default=None, help="friction coefficient [-] (default 0.3)")
+    p.add_argument(
+        "--speed",
+        type=positive("--speed", MAX_SPEED),
+        default=None,
+        help="pig speed [m/s] (fe-ehl-pressure; default 10)",
+    )
     p.add_argument("--no-cache", action="store_true", help="recompute the scene's data")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_render)
@@ -306,7 +312,7 @@ def _scene_params(args) -> dict:
             params["oversizes"] = tuple(sorted(float(o) for o in args.oversize))
         else:
             raise InputError(f"render {args.scene} has no oversize")
-    for flag in ("disk", "material", "mu"):
+    for flag in ("disk", "material", "mu", "speed"):
         value = getattr(args, flag)
         if value is not None:
             if flag not in takes:

@@ -1,6 +1,7 @@
 """The verification report (HTML, Markdown, JSON, figures) and the headless PyVista renders.
 
-Only :mod:`pigfem.report.render` imports PyVista, and only when it draws."""
+Only :mod:`pigfem.report.render` and :mod:`pigfem.report.render_studies` import PyVista,
+and only when they draw."""
 
 from pigfem.core.lazy import lazy_exports
 

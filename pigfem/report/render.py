@@ -1,4 +1,4 @@
-"""Headless PyVista renders of pigfem's scenes (imported lazily; only this module imports it).
+"""Headless PyVista renders of pigfem's scenes (imported lazily; PyVista only when drawing).
 
 Off-screen rendering on a machine without a display needs EGL (Debian's ``libegl1``) or
 OSMesa; :func:`configure_offscreen` selects EGL before VTK creates a window. Without either,
@@ -6,7 +6,9 @@ VTK's ``screenshot()`` crashes the process instead of raising, so :func:`can_ren
 in a subprocess first.
 
 The drawing functions take plain arrays (meridian-plane points with coordinate 0 = r and
-1 = z, triangles, nodal values), so each scene computes only what it draws.
+1 = z, triangles, nodal values), so each scene computes only what it draws. The pictures of
+the models beyond the thesis (buckling mode, lubricant film) are drawn by
+:mod:`pigfem.report.render_studies` with the same helpers.
 """
 
 from __future__ import annotations
@@ -26,7 +28,6 @@ __all__ = [
     "configure_offscreen",
     "draw_beam",
     "draw_disk_sector",
-    "draw_mode",
     "draw_profiles",
     "draw_surface_field",
     "revolve_section",
@@ -38,6 +39,8 @@ WINDOW = (1200, 900)
 #: fits the window at the title font size below
 TITLE_WIDTH = 80
 TITLE_FONT = 11
+#: zoom of the revolved view of :func:`draw_film_pressure` (the sector fills its viewport)
+CAMERA_ZOOM = 0.8
 
 
 def _scalar_bar(title: str) -> dict:
@@ -262,66 +265,6 @@ def draw_disk_sector(
     pl.camera.elevation = 25.0
     pl.reset_camera()
     pl.camera.zoom(1.5)
-    return _save(pl, out)
-
-
-def draw_mode(points, state, mode_rz, mode_t, triangles, n: int, out, title: str = "") -> Path:
-    """A buckling mode of the disk: the revolved critical state with ``n`` waves added.
-
-    Parameters
-    ----------
-    points : array_like, shape (2, m)
-        Reference nodes [m] (r, z).
-    state : array_like, shape (2, m)
-        Displacement of the critical axisymmetric state [m].
-    mode_rz : array_like, shape (2, m)
-        Mode amplitudes ``U_r``, ``U_z`` at the nodes, already scaled for display [m].
-    mode_t : array_like, shape (m,)
-        Mode amplitude ``U_t`` at the nodes [m].
-    triangles : array_like, shape (3, k)
-        Triangles of the section.
-    n : int
-        Wave number: ``u_r = U_r cos(n theta)``, ``u_theta = U_t sin(n theta)``,
-        ``u_z = U_z cos(n theta)``.
-    out : path
-        PNG file to write.
-    """
-    x = np.asarray(points, float) + np.asarray(state, float)
-    mrz, mt = np.asarray(mode_rz, float), np.asarray(mode_t, float)
-    n_theta = max(120, 12 * int(n))
-    surf = revolve_section(x, triangles, None, 360.0, n_theta)
-    theta = np.radians(np.linspace(0.0, 360.0, n_theta + 1))[:, None]
-    c, sn = np.cos(int(n) * theta), np.sin(int(n) * theta)
-    r = x[R][None] + mrz[R][None] * c
-    ut = mt[None] * sn
-    xyz = np.stack(
-        [
-            r * np.cos(theta) - ut * np.sin(theta),
-            r * np.sin(theta) + ut * np.cos(theta),
-            x[Z][None] + mrz[Z][None] * c,
-        ],
-        axis=-1,
-    ).reshape(-1, 3)
-    surf.points = xyz
-    # the colour is the axial wave (up and down around the circumference): a sealing disk
-    # buckles out of its plane
-    surf.point_data["u_z"] = (mrz[Z][None] * c).ravel()
-    lim = float(np.max(np.abs(mrz[Z]))) or 1.0
-    pl = _plotter()
-    pl.add_mesh(
-        surf,
-        scalars="u_z",
-        cmap="coolwarm",
-        clim=(-lim, lim),
-        show_edges=False,
-        scalar_bar_args=_scalar_bar("mode u_z [m]"),
-    )
-    _title(pl, title)
-    pl.camera_position = "xz"
-    pl.camera.azimuth = 30.0
-    pl.camera.elevation = 20.0
-    pl.reset_camera()
-    pl.camera.zoom(1.3)
     return _save(pl, out)
 
 

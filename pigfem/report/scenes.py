@@ -170,7 +170,7 @@ def _draw_disk(data, out):
 
 
 def _draw_mode(data, out):
-    from pigfem.report.render import draw_mode
+    from pigfem.report.render_studies import draw_mode
 
     n = int(data["n"])
     return draw_mode(
@@ -341,3 +341,74 @@ def render_scene(name: str, out, cache_dir: Path | None = CACHE, **params) -> Pa
     """Render a scene to a PNG file (PyVista off-screen)."""
     data = scene_data(name, cache_dir, **params)
     return SCENES[name].draw(data, Path(out))
+
+
+# ---------------------------------------------------------------- lubricated disk
+def _fe_ehl_pressure_data(
+    disk="bh-53", oversize_pct=3.0, material=DEFAULT_MATERIAL, speed=10.0, chamfer=0.002
+):
+    """The lubricated FE disk at one pig speed [m/s]: the dry pipe contact, then one
+    continuation to ``speed``; the deformed section and the film along the wall."""
+    from pigfem.core.inputs import material_from
+    from pigfem.core.sealing_disk import get_disk
+    from pigfem.fem.lubricated.disk import LubricatedDisk
+
+    model = LubricatedDisk(get_disk(disk, chamfer=chamfer), material_from(material), oversize_pct)
+    r = model.run([float(speed)])[-1]
+    x = model.state()
+    c = model.contact
+    o = c.order
+    film = c.X[:, o] + x[c.dofs][:, o]
+    mesh = model.problem.mesh
+    # the film pressure at the mesh vertices on the film path (P2 edge nodes left out)
+    pv = np.zeros(mesh.p.shape[1])
+    ref = c.X[:, o]
+    for j in range(ref.shape[1]):
+        d = np.hypot(mesh.p[0] - ref[0, j], mesh.p[1] - ref[1, j])
+        k = int(np.argmin(d))
+        if d[k] <= 1e-9 * model.disk.rs:
+            pv[k] = r.p[j]
+    return {
+        "points": mesh.p,
+        "triangles": mesh.t,
+        "displacement": model.vertex_displacement(x),
+        "vertex_pressure": pv,
+        "film_points": film,
+        "film_pressure": r.p,
+        "film_h": r.h,
+        "pipe_radius": np.array(model.pipe_radius),
+        "mu": np.array(r.mu),
+        "fwall": np.array(r.fwall),
+        "fluid_share": np.array(r.fluid_share),
+        "h_min": np.array(r.h_min),
+        "label": np.array(
+            f"{disk}, {oversize_pct:g} % oversize, chamfer {chamfer * 1e3:g} mm, {material}, "
+            f"U = {speed:g} m/s"
+        ),
+    }
+
+
+def _draw_fe_ehl_pressure(data, out):
+    from pigfem.report.render_studies import draw_film_pressure
+
+    return draw_film_pressure(
+        data["points"],
+        data["displacement"],
+        data["triangles"],
+        data["vertex_pressure"],
+        data["film_points"],
+        data["film_pressure"],
+        float(data["pipe_radius"]),
+        out,
+        title=f"Lubricated disk {data['label']}: film + asperity pressure; "
+        f"mu = {float(data['mu']):.3f}, Fwall = {float(data['fwall']):.0f} N/m, film carries "
+        f"{100 * float(data['fluid_share']):.1f} %, h_min = {float(data['h_min']) * 1e6:.2f} um",
+    )
+
+
+SCENES["fe-ehl-pressure"] = Scene(
+    "fe-ehl-pressure",
+    "lubricated FE disk in the pipe coloured by the film pressure (one pig speed)",
+    _fe_ehl_pressure_data,
+    _draw_fe_ehl_pressure,
+)
