@@ -6,7 +6,9 @@ The boundary integral equation (Somigliana identity at a boundary node ``x0``)
 
 is collocated at the nodes of linear elements, giving ``H u = G t``. ``G`` and ``H`` are
 assembled in blocks of collocation rows, each block fully vectorized over (row x element x
-Gauss point); the element-to-node scatter is one sparse product per block. The weakly
+Gauss point): a 3-point Gauss rule on every pair, replaced by 4 points, 12 points or a graded
+rule on the pairs closer than 10, 2.5 and 0.5 element lengths (:mod:`pigfem.bem.quadrature`);
+the element-to-node scatter is one sparse product per block. The weakly
 singular ``ln r`` part of ``G`` on a node's own elements is integrated in closed form; the
 strongly singular diagonal blocks of ``H`` (free term ``c`` plus the Cauchy principal value)
 follow from the rigid-body-motion identity ``sum_n H_in = 0`` (Brebbia, Telles & Wrobel 1984,
@@ -27,6 +29,7 @@ import scipy.sparse as sp
 from pigfem.bem.geometry import BoundaryMesh
 from pigfem.bem.kelvin import check_nu, kelvin_UT
 from pigfem.bem.quadrature import (
+    DISTANT_RATIO,
     NEAR_LIMIT,
     classify,
     distance_to_elements,
@@ -208,27 +211,36 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
 
     block = max(1, _BLOCK_POINTS // (4 * n_el))
 
+    L = mesh.lengths
+    mid = 0.5 * (mesh.ends[:, 0] + mesh.ends[:, 1])
+    # a pair whose element midpoint lies this far away is distant: the element lies within
+    # L/2 of its midpoint
+    reach2 = ((DISTANT_RATIO + 0.5) * L) ** 2
+
     def assemble_rows(start):
         """The rows of one block: one array expression over (row x element x Gauss point)."""
         rows = np.arange(start, min(start + block, n_nodes))
         nr = len(rows)
-        ii = np.repeat(rows, n_el)
-        ee = np.tile(np.arange(n_el), nr)
-        x0 = mesh.nodes[ii]
-        dist, xf = distance_to_elements(mesh, x0, ee)
-        cls = classify(dist, mesh.lengths[ee], allow_on_element=True)
+        x0 = mesh.nodes[rows]
+        # the pairs that may be closer than DISTANT_RATIO: only they need the exact distance
+        dm2 = (x0[:, None, 0] - mid[None, :, 0]) ** 2 + (x0[:, None, 1] - mid[None, :, 1]) ** 2
+        cand = np.flatnonzero(dm2 < reach2[None, :])  # pair p = local row * n_el + element
+        ii, ee = rows[cand // n_el], cand % n_el
+        dist, xf = distance_to_elements(mesh, mesh.nodes[ii], ee)
+        cls = classify(dist, L[ee], allow_on_element=True)
         # (local node, U/T, l, m, pair), components first so that every sum and copy runs
-        # on contiguous rows: the far rule everywhere, then the closer pairs
-        out = integrate_dense_far(mesh, mesh.nodes[rows], kernel_first)
+        # on contiguous rows: the distant rule everywhere, then the closer pairs
+        out = integrate_dense_far(mesh, x0, kernel_first, kind="distant")
         out = out.reshape(16, nr * n_el)
-        for c, kind in ((1, "mid"), (2, "near")):
-            sel = np.flatnonzero(cls == c)
+        closer_far = (cls == 0) & (dist < DISTANT_RATIO * L[ee])
+        for sel, kind in ((closer_far, "far"), (cls == 1, "mid"), (cls == 2, "near")):
+            sel = np.flatnonzero(sel)
             if sel.size:
                 xq, wq = pair_rule(kind, xf[sel] if kind == "near" else None)
-                vals = integrate_pairs(mesh, x0[sel], ee[sel], xq, wq, kernel)
-                out[:, sel] = vals.reshape(sel.size, 16).T
+                vals = integrate_pairs(mesh, mesh.nodes[ii[sel]], ee[sel], xq, wq, kernel)
+                out[:, cand[sel]] = vals.reshape(sel.size, 16).T
         own = mesh.conn[ee] == ii[:, None]
-        touching = (dist < NEAR_LIMIT * mesh.lengths[ee]) & ~own.any(axis=1)
+        touching = (dist < NEAR_LIMIT * L[ee]) & ~own.any(axis=1)
         if np.any(touching):
             raise GeometryError(
                 "a boundary node lies on (or within 4e-9 element lengths of) an element it "
@@ -236,8 +248,9 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
             )
         sp_pair, sp_local = np.nonzero(own)
         out = out.reshape(2, 2, 2, 2, nr * n_el)
-        out[:, 0, :, :, sp_pair] = _singular_G(mesh, ee[sp_pair], sp_local, nu, ls)
-        out[sp_local, 1, :, :, sp_pair] = 0.0  # strongly singular: from the rigid-body identity
+        out[:, 0, :, :, cand[sp_pair]] = _singular_G(mesh, ee[sp_pair], sp_local, nu, ls)
+        # strongly singular: from the rigid-body identity
+        out[sp_local, 1, :, :, cand[sp_pair]] = 0.0
         for kind, target in ((0, G), (1, H)):
             # rows (element, local node) of the incidence product, columns (node, l, m)
             x = out[:, kind].reshape(2, 2, 2, nr, n_el).transpose(4, 0, 3, 1, 2)
@@ -281,11 +294,14 @@ def solve_system(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     scale = np.abs(A).max(axis=0)
     if np.any(scale == 0):
         raise InputError("BEM system has an empty column (an unconstrained unknown)")
-    As = A / scale
+    # the scaled copy in Fortran order, LAPACK's own: getrf factorizes it in place instead
+    # of transposing a C-ordered copy first
+    As = np.empty_like(A, dtype=float, order="F")
+    np.divide(A, scale, out=As)
+    anorm = np.abs(As).sum(axis=0).max()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sla.LinAlgWarning)
-        lu, piv = sla.lu_factor(As, check_finite=True)
-    anorm = np.abs(As).sum(axis=0).max()
+        lu, piv = sla.lu_factor(As, overwrite_a=True, check_finite=True)
     rcond, _ = sla.lapack.dgecon(lu, anorm, norm="1")
     if not rcond > RCOND_MIN:
         raise InputError(

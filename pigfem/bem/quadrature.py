@@ -23,9 +23,10 @@ from functools import cache
 import numpy as np
 
 from pigfem.bem.geometry import BoundaryMesh
-from pigfem.core.errors import GeometryError
+from pigfem.core.errors import GeometryError, InputError
 
 __all__ = [
+    "DISTANT_RATIO",
     "FAR_RATIO",
     "MID_RATIO",
     "NEAR_LIMIT",
@@ -37,8 +38,12 @@ __all__ = [
     "pair_rule",
 ]
 
-#: d/L above which 4 Gauss points integrate ln r and 1/r^2 kernels to about 1e-8
+#: d/L above which 4 Gauss points integrate the ln r and 1/r kernels to below 1e-7 of each
+#: pair's largest entry (measured against 16 points; the error falls as (L / 2d)^8)
 FAR_RATIO = 2.5
+#: d/L above which 3 Gauss points do as well (below 2e-8 of the largest entry, falling as
+#: (L / 2d)^6): the dense rule of the assembly, the 4-point rule kept for the closer pairs
+DISTANT_RATIO = 10.0
 #: d/L above which 12 Gauss points do (Bernstein-ellipse bound 2.4^-24); below: subdivision
 MID_RATIO = 0.5
 #: ratio of successive sub-intervals of the graded near rule
@@ -47,7 +52,7 @@ _GRADE = 0.2
 _LEVELS = 12
 #: smallest d/L the graded rule resolves (its smallest sub-interval); closer points are refused
 NEAR_LIMIT = _GRADE**_LEVELS
-_Q_FAR, _Q_MID, _Q_SUB = 4, 12, 12
+_Q_DISTANT, _Q_FAR, _Q_MID, _Q_SUB = 3, 4, 12, 12
 
 
 @cache
@@ -101,8 +106,8 @@ def pair_rule(kind: str, xi_split: np.ndarray | None = None):
 
     Parameters
     ----------
-    kind : {"far", "mid", "near"}
-        Rule class.
+    kind : {"distant", "far", "mid", "near"}
+        Rule class (``"distant"``: the far pairs beyond :data:`DISTANT_RATIO`).
     xi_split : ndarray, shape (P,), optional
         Foot point of each near pair, where the element is split.
 
@@ -111,6 +116,8 @@ def pair_rule(kind: str, xi_split: np.ndarray | None = None):
     xq, wq : ndarray, shape (Q,) or (P, Q)
         Local coordinates and weights (weights sum to 2 over [-1, 1]).
     """
+    if kind == "distant":
+        return gauss_legendre(_Q_DISTANT)
     if kind == "far":
         return gauss_legendre(_Q_FAR)
     if kind == "mid":
@@ -175,7 +182,9 @@ def integrate_pairs(
     return np.stack([i12 - i2, i2], axis=1)
 
 
-def integrate_dense_far(mesh: BoundaryMesh, x0: np.ndarray, kernel) -> np.ndarray:
+def integrate_dense_far(
+    mesh: BoundaryMesh, x0: np.ndarray, kernel, kind: str = "far"
+) -> np.ndarray:
     """The far rule for every (point, element) pair of a block, sharing element geometry.
 
     Parameters
@@ -188,6 +197,9 @@ def integrate_dense_far(mesh: BoundaryMesh, x0: np.ndarray, kernel) -> np.ndarra
         point, returning its components first, ``(*K, C, M)`` (as
         ``kelvin_UT(..., components_first=True)``): the sums then run on contiguous arrays
         (the assembly's hot path).
+    kind : {"far", "distant"}
+        The Gauss rule of :func:`pair_rule` (``"distant"``: 3 points, for the pairs beyond
+        :data:`DISTANT_RATIO`).
 
     Returns
     -------
@@ -195,27 +207,28 @@ def integrate_dense_far(mesh: BoundaryMesh, x0: np.ndarray, kernel) -> np.ndarra
         Integral for each of the element's two nodes, as :func:`integrate_pairs` with the
         component axes first.
     """
-    xq, wq = gauss_legendre(_Q_FAR)
+    if kind not in ("far", "distant"):
+        raise InputError(f"integrate_dense_far: kind must be 'far' or 'distant', got {kind!r}")
+    xq, wq = pair_rule(kind)
     a, b = mesh.ends[:, 0], mesh.ends[:, 1]
     xk = mesh.xi
     n2 = (xq[:, None] - xk[None, :, 0]) / (xk[None, :, 1] - xk[None, :, 0])  # (Q, M)
     wj = wq[:, None] * (0.5 * mesh.lengths)[None, :]
     normals = np.broadcast_to(mesh.element_normals[None], (len(x0), mesh.n_elements, 2))
-    i12 = i2 = None
+    out = None
     for q in range(xq.size):  # a few Gauss points: each one array expression over all pairs
         x = a + (b - a) * (0.5 * (1.0 + xq[q]))
         kv = kernel(x[None] - x0[:, None, :], normals)
+        if out is None:
+            out = np.zeros((2, *kv.shape))
+        i12, i2 = out
         # kv w_j and then (kv w_j) N_2 = kv w_2, in place: no temporaries of the pair size
         kv *= wj[q]
-        if i12 is None:
-            i12 = kv.copy()
-            i2 = np.multiply(kv, n2[q], out=kv)
-        else:
-            i12 += kv
-            kv *= n2[q]
-            i2 += kv
-    i12 -= i2
-    return np.stack([i12, i2])
+        i12 += kv
+        kv *= n2[q]
+        i2 += kv
+    out[0] -= out[1]
+    return out
 
 
 def classify(dist: np.ndarray, lengths: np.ndarray, allow_on_element: bool) -> np.ndarray:

@@ -1,18 +1,19 @@
 """``pigfem bench bem-dense``: pigfem's BEM assembly beside a plain dense reference assembly.
 
-The reference assembles the same ``G`` and ``H`` as :func:`pigfem.bem.assembly.assemble`
-the straightforward way: the Kelvin kernels :func:`pigfem.bem.kelvin.kelvin_U` and
-:func:`pigfem.bem.kelvin.kelvin_T`, each evaluated once on the full
-(collocation node x element x Gauss point) array, the far rule (4 Gauss points) on every
-pair, the mid rule (12 points) on the gathered mid pairs, and ``numpy.add.at`` to scatter the
-element integrals to their nodes. The near-singular and singular pairs are integrated with
-pigfem's own functions (the graded rule of :func:`pigfem.bem.quadrature.integrate_pairs`,
-the closed-form ``ln r`` integral of the node's own elements), so the two assemblies differ
-only in how the far field is organised: pigfem works in row blocks of about ``2**17``
-quadrature points, evaluates ``U`` and ``T`` in one pass (:func:`pigfem.bem.kelvin.kelvin_UT`)
-and scatters by one sparse product per block. The solves differ too: pigfem's
-column-equilibrated LU with a condition check (:func:`pigfem.bem.assembly.solve_system`)
-against a bare ``numpy.linalg.solve``.
+The reference assembles the same ``G`` and ``H`` as :func:`pigfem.bem.assembly.assemble` the
+straightforward way: the Kelvin kernels :func:`pigfem.bem.kelvin.kelvin_U` and
+:func:`pigfem.bem.kelvin.kelvin_T`, each evaluated once on the full (collocation node x
+element x Gauss point) array, pigfem's rules per pair (the 3-point rule on every pair, then
+4 points on the gathered far pairs closer than :data:`pigfem.bem.quadrature.DISTANT_RATIO`
+element lengths and 12 points on the mid pairs), and ``numpy.add.at`` to scatter the element
+integrals to their nodes. The near-singular and singular pairs are integrated with pigfem's
+own functions (the graded rule of :func:`pigfem.bem.quadrature.integrate_pairs`, the
+closed-form ``ln r`` integral of the node's own elements), so the two assemblies differ only in
+how the far field is organised: pigfem works in row blocks of about ``2**17`` quadrature points,
+evaluates ``U`` and ``T`` in one pass (:func:`pigfem.bem.kelvin.kelvin_UT`) and scatters by
+one sparse product per block. The solves differ too: pigfem's column-equilibrated LU with a
+condition check (:func:`pigfem.bem.assembly.solve_system`) against a bare
+``numpy.linalg.solve``.
 """
 
 from __future__ import annotations
@@ -62,7 +63,13 @@ def dense_assemble(mesh, nu: float, length_scale: float | None = None):
     """
     from pigfem.bem.assembly import BemMatrices, _singular_G
     from pigfem.bem.kelvin import check_nu, kelvin_T, kelvin_U, kelvin_UT
-    from pigfem.bem.quadrature import classify, distance_to_elements, integrate_pairs, pair_rule
+    from pigfem.bem.quadrature import (
+        DISTANT_RATIO,
+        classify,
+        distance_to_elements,
+        integrate_pairs,
+        pair_rule,
+    )
 
     nu = check_nu(nu)
     ls = 2.0 * mesh.diameter if length_scale is None else float(length_scale)
@@ -82,23 +89,25 @@ def dense_assemble(mesh, nu: float, length_scale: float | None = None):
         wj = wq * jac[elems][..., None]
         return np.stack([(1.0 - n2) * wj, n2 * wj], axis=-1)
 
-    # far rule on every pair: (node, element, Gauss point) arrays
-    xq, wq = pair_rule("far")
+    # the distant rule on every pair: (node, element, Gauss point) arrays
+    xq, wq = pair_rule("distant")
     xg = a[:, None] + (b - a)[:, None] * (0.5 * (1.0 + xq))[None, :, None]  # (M, Q, 2)
     r = xg[None] - x0[:, None, None]  # (N, M, Q, 2)
     wk = weights(xq[None], wq[None], np.arange(m))  # (M, Q, 2)
     Ge = np.einsum("mqk,nmqlj->nmklj", wk, kelvin_U(r, nu, ls))
     He = np.einsum("mqk,nmqlj->nmklj", wk, kelvin_T(r, normal[None, :, None], nu))
     Ge, He = Ge.reshape(n * m, 2, 2, 2), He.reshape(n * m, 2, 2, 2)
-    # mid rule on the mid pairs only
-    sel = np.flatnonzero(cls == 1)
-    xq, wq = pair_rule("mid")
-    e = ee[sel]
-    xg = a[e, None] + (b - a)[e, None] * (0.5 * (1.0 + xq))[None, :, None]  # (P, Q, 2)
-    r = xg - x0[ii[sel], None]
-    wk = weights(xq[None], wq[None], e)
-    Ge[sel] = np.einsum("pqk,pqlj->pklj", wk, kelvin_U(r, nu, ls))
-    He[sel] = np.einsum("pqk,pqlj->pklj", wk, kelvin_T(r, normal[e, None], nu))
+    # the far rule on the closer far pairs, the mid rule on the mid pairs
+    closer_far = (cls == 0) & (dist < DISTANT_RATIO * mesh.lengths[ee])
+    for sel, kind in ((closer_far, "far"), (cls == 1, "mid")):
+        sel = np.flatnonzero(sel)
+        xq, wq = pair_rule(kind)
+        e = ee[sel]
+        xg = a[e, None] + (b - a)[e, None] * (0.5 * (1.0 + xq))[None, :, None]  # (P, Q, 2)
+        r = xg - x0[ii[sel], None]
+        wk = weights(xq[None], wq[None], e)
+        Ge[sel] = np.einsum("pqk,pqlj->pklj", wk, kelvin_U(r, nu, ls))
+        He[sel] = np.einsum("pqk,pqlj->pklj", wk, kelvin_T(r, normal[e, None], nu))
     # near and singular pairs: pigfem's graded rule and closed form
     sel = np.flatnonzero(cls == 2)
     xq, wq = pair_rule("near", xfoot[sel])

@@ -33,3 +33,38 @@ def test_dense_far_rule_is_the_pairwise_far_rule():
     np.testing.assert_allclose(
         last[ii[keep], ee[keep]], pairs, rtol=0, atol=LAYOUT_ROUND_OFF * scale
     )
+
+
+#: what the far and distant rules promise: below this fraction of each pair's largest entry
+RULE_ACCURACY = 1e-7
+
+
+def test_far_and_distant_rules_meet_their_accuracy_beyond_their_ratios():
+    # a slender boundary with many elements: pairs from touching distance to far away
+    from pigfem.bem.quadrature import (
+        DISTANT_RATIO,
+        FAR_RATIO,
+        distance_to_elements,
+        gauss_legendre,
+    )
+
+    mesh = polygon_mesh([[0, 0], [5.0, 0], [5.0, 1.0], [0, 1.0]], [100, 20, 100, 20])
+    ii, ee = np.nonzero(np.ones((mesh.n_nodes, mesh.n_elements), bool))
+    dist, _ = distance_to_elements(mesh, mesh.nodes[ii], ee)
+    ratio = dist / mesh.lengths[ee]
+
+    def kernel(r, n):
+        return kelvin_UT(r, n, 0.3, 12.0)
+
+    for kind, lo, hi in (("far", FAR_RATIO, DISTANT_RATIO), ("distant", DISTANT_RATIO, np.inf)):
+        sel = np.flatnonzero((ratio >= lo) & (ratio < hi))
+        assert sel.size > 100
+        args = (mesh, mesh.nodes[ii[sel]], ee[sel])
+        ref = integrate_pairs(*args, *gauss_legendre(16), kernel).reshape(sel.size, -1)
+        got = integrate_pairs(*args, *pair_rule(kind), kernel).reshape(sel.size, -1)
+        err = np.abs(got - ref).max(axis=1) / np.abs(ref).max(axis=1)
+        assert err.max() < RULE_ACCURACY, kind
+        # and the rule is not needlessly fine: one point fewer misses the promise
+        n = pair_rule(kind)[0].size
+        fewer = integrate_pairs(*args, *gauss_legendre(n - 1), kernel).reshape(sel.size, -1)
+        assert (np.abs(fewer - ref).max(axis=1) / np.abs(ref).max(axis=1)).max() > RULE_ACCURACY
