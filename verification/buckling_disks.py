@@ -20,6 +20,13 @@ three disks buckles up to 8 %. Without friction the flat, uniformly compressed d
 axisymmetric jump the pipe-contact case sees. The ratio of the membrane hoop to radial stress
 at the critical state is 3.0, 2.3 and 1.5 under the tip load and 1.35, 1.19 and 1.00 in the
 frictionless pipe: no single critical ratio covers both loads.
+
+The pipe check leaves the friction tangent out (exact at mu = 0). Reported beside it
+(informational): the smallest eigenvalue of ``n = 3`` for bh-53 in the pipe at mu = 0.3 and
+2 % oversize with the friction tangent (full slip: the axial friction force follows the
+normal force, :mod:`pigfem.fem.buckling.friction`) over the one without. It is not small
+(about 2.3 on the mesh t/2): the friction raises it, so the symmetric check is a lower bound
+there.
 """
 
 from __future__ import annotations
@@ -39,6 +46,8 @@ HARMONICS = {"quick": (0, 2, 3, 4, 5), "full": tuple(range(21))}
 TIP_SWEEP = {"quick": (0.5, 0.25), "full": (1.0, 0.25)}
 DISKS = {"quick": (), "full": ("bh-53", "bh-62", "bh-76")}
 MAX_PCT = 8.0
+#: the friction-tangent line: pipe state (oversize [%], mu, harmonic, mesh size / t)
+FRICTION_STATE = (2.0, 0.3, 3, 1 / 2)
 
 
 def _material(name):
@@ -68,6 +77,28 @@ def _row(res):
         "dofs": res.dofs,
         "runtime_s": res.runtime_s,
     }
+
+
+def _friction_effect(disk):
+    """Smallest eigenvalue with over without the friction tangent at a pipe state."""
+    from pigfem.fem.buckling import (
+        StabilityCheck,
+        friction_row_map,
+        mounted_disk,
+        smallest_with_friction,
+    )
+    from pigfem.fem.buckling.disk import _wall
+    from pigfem.fem.disk import PipeContact, PipeContactModel
+
+    pct, mu, n, size_t = FRICTION_STATE
+    model = PipeContactModel(disk, _material("hencky"), PipeContact(mu), size=size_t * disk.t)
+    x = model.sweep([pct / 2, pct], keep_states=True).states[-1]
+    check = StabilityCheck(model.problem, mounted_disk())
+    held, extra = _wall(model, check, x)
+    (e,) = check.check(x, [n], held=held, extra=extra)
+    rows = friction_row_map(check.forms, model.contact, held)
+    lam = smallest_with_friction(check, x, n, held, extra, rows)
+    return lam.real / e.smallest, int(check.forms.ndofs)
 
 
 def compute(level):
@@ -107,6 +138,25 @@ def compute(level):
             dofs=r1.dofs,
             runtime_s=dt,
             source="mesh convergence",
+        )
+    )
+    t0 = time.perf_counter()
+    ratio, dofs = _friction_effect(bh53)
+    pct, mu, n, size_t = FRICTION_STATE
+    results.append(
+        compare(
+            NAME,
+            f"smallest eigenvalue n={n}, bh-53 in the pipe mu={mu:g} at {pct:g} %: with the "
+            "friction tangent / without [-]",
+            ratio,
+            1.0,
+            0.0,
+            resolution=size_t * bh53.t,
+            dofs=dofs,
+            runtime_s=time.perf_counter() - t0,
+            source="full-slip friction tangent (the check's neglect)",
+            informational=True,
+            note="not small: the friction raises the eigenvalue, the check is a lower bound",
         )
     )
     for name in DISKS[level]:

@@ -2,9 +2,13 @@
 
 The state is the tip-loaded Baker Hughes 53 % disk (Hencky, nu = 0.45, mu = 0.3) at 0.3 %
 oversize on the mesh ``t/3``. Timed: the stability check of ``n = 0..20`` (the harmonic
-tangents of the state, then per harmonic the reduction, the LU factorization and the
-shift-invert Lanczos iteration), and, as the baseline in the same run, one Newton iteration of
-that state (residual and tangent assembly, constraint reduction, sparse solve).
+tangents of the state, their reduction to the free amplitudes once per support class, then
+per harmonic one numeric LDL^T of ``K_n - sigma M`` on the kept ordering, its inertia and
+the shift-invert Lanczos iteration), and, as the baseline in the same run, one Newton
+iteration of that state (residual and tangent assembly, constraint reduction, sparse solve).
+The inertia alone (is each ``K_n`` positive definite, no eigenvalues) and the numeric LDL^T
+of one ``K_n`` are timed too: one factorization per harmonic bounds the ratio that any
+check of this kind can reach.
 """
 
 from __future__ import annotations
@@ -43,7 +47,10 @@ def bench(harmonics: int = 20, repeat: int = REPEAT) -> dict:
     dict
         ``dofs`` (axisymmetric), ``harmonic_dofs``, ``newton_iteration_s``,
         ``harmonic_tangent_s`` (the three element-matrix sums of ``K_n``), ``check_s``,
-        ``per_harmonic_s`` and ``check_over_iteration``.
+        ``per_harmonic_s``, ``ldl_factor_s`` (one numeric LDL^T of ``K_5``), ``stable_s``
+        (the inertia alone, :meth:`StabilityCheck.stable`), ``check_over_iteration``,
+        ``stable_over_iteration`` and ``factorizations_over_iteration`` (the harmonics'
+        numeric LDL^T alone over the Newton iteration).
     """
     from pigfem.core.materials import Hencky
     from pigfem.core.sealing_disk import get_disk
@@ -65,6 +72,12 @@ def bench(harmonics: int = 20, repeat: int = REPEAT) -> dict:
     t_it = _best(iteration, repeat)
     t_tan = _best(lambda: check.forms.at(x), repeat)
     t_check = _best(lambda: check.check(x, ns), repeat)
+    t_stable = _best(lambda: check.stable(x, ns), repeat)
+    _, red, mdata, _ = check._map(5, None)
+    a, b, c = (red.reduce(d) for d in check._full_data(check.forms.at(x)))
+    adata = a + 5 * b + 25 * c + 1e-7 * check.scale * mdata
+    red.factor(adata)
+    t_ldl = _best(lambda: red.factor(adata), repeat)
     return {
         "dofs": int(problem.ndofs),
         "harmonic_dofs": int(check.forms.ndofs),
@@ -73,5 +86,9 @@ def bench(harmonics: int = 20, repeat: int = REPEAT) -> dict:
         "harmonic_tangent_s": t_tan,
         "check_s": t_check,
         "per_harmonic_s": (t_check - t_tan) / len(ns),
+        "ldl_factor_s": t_ldl,
+        "stable_s": t_stable,
         "check_over_iteration": t_check / t_it,
+        "stable_over_iteration": t_stable / t_it,
+        "factorizations_over_iteration": len(ns) * t_ldl / t_it,
     }

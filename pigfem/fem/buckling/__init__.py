@@ -8,14 +8,18 @@ __all__, __getattr__, __dir__ = lazy_exports(
     {
         "AxisRegularity": "supports",
         "BucklingResult": "disk",
+        "FollowerStiffness": "follower",
         "HarmonicEigen": "stability",
         "HarmonicForms": "harmonic",
         "HarmonicTangent": "harmonic",
+        "ReducedPattern": "reduced",
         "StabilityCheck": "stability",
         "Support": "supports",
         "constraint_map": "supports",
         "disk_buckling": "disk",
+        "friction_row_map": "friction",
         "mounted_disk": "supports",
         "shear_tangent": "tangent",
+        "smallest_with_friction": "friction",
     },
 )

@@ -169,8 +169,12 @@ def disk_buckling(
     -----
     In the pipe the wall holds the contact nodes radially: bilateral on the active set of each
     state (the mode may not lift off the wall), with the wall's curvature stiffness ``N/r``
-    on their circumferential amplitude. The friction tangent is left out (full slip along z
-    does not resist a circumferential or radial perturbation to first order); the tip load is
+    on their circumferential amplitude. The friction tangent is left out, which keeps
+    ``K_n`` symmetric (exact at ``mu = 0``). It is not small: full slip makes the axial
+    friction force follow the normal force, which the bending modes change
+    (:mod:`pigfem.fem.buckling.friction`); at ``mu = 0.3`` it raises the smallest eigenvalue
+    of ``n = 1..4`` of bh-53 at 2 % oversize by 60-160 %, so there the check without it
+    is a lower bound (conservative), not the friction's own critical oversize. The tip load is
     dead, as in the solver, so it has no stiffness, and the free rim's ``n = 0`` crossing is
     the limit point of the dead load.
 

@@ -31,10 +31,12 @@ class HarmonicTangent:
     wall's curvature term) added to every harmonic.
     """
 
-    def __init__(self, forms, data, indices, indptr, x, extra=None):
+    def __init__(self, forms, data, indices, indptr, x, extra=None, follower=None):
         self.forms, self.x = forms, x
         self._data, self._indices, self._indptr = data, indices, indptr
         self.extra = extra
+        #: the follower pressures' ``n^0`` and ``n^1`` data (already in ``data``), or None
+        self.follower = follower
 
     def parts(self) -> tuple[sparse.csr_matrix, sparse.csr_matrix, sparse.csr_matrix]:
         """``(K_a + extra, K_b, K_c)``: ``K_n = K_a + n K_b + n^2 K_c``."""
@@ -94,8 +96,9 @@ class HarmonicForms:
     solver (and a decoupled torsion block). ``F`` is affine in the displacement, so the
     geometric stiffness is inside ``A`` (Bonet & Wood 2008, Sec. 8.4: the consistent
     tangent of the total-Lagrangian form). Dead loads have no stiffness; follower pressures
-    are refused, and state forces (contact) enter only through what the caller holds or
-    adds (:meth:`at`, ``extra``). The mixed u/p form adds
+    add their load stiffness (:class:`~pigfem.fem.buckling.follower.FollowerStiffness`, an
+    ``n^0`` and an ``n^1`` part), and state forces (contact) enter only through what the
+    caller holds or adds (:meth:`at`, ``extra``). The mixed u/p form adds
     :math:`\\int (B_n^{(5)} : \\partial_F g) \\, q \\, r dA` and
     :math:`-\\int p q / K \\, r dA` with ``p = P(r, z) cos(n theta)``. DOFs: the solver's
     ``(U_r, U_z)`` and pressure DOFs, then the ``U_t`` DOFs (scalar elements of the same
@@ -118,11 +121,6 @@ class HarmonicForms:
 
         if problem.kinematics != "axisymmetric":
             raise InputError("harmonic stability needs an axisymmetric problem")
-        if problem._followers:
-            raise InputError(
-                "follower pressures have a load stiffness the harmonic tangent does not "
-                "include: use dead loads (or hold the loaded DOFs)"
-            )
         self.problem = problem
         f = problem.forms
         self.sforms = f
@@ -152,6 +150,13 @@ class HarmonicForms:
         # (E, q, a, c) layouts for batched products
         self._B0 = np.ascontiguousarray(B0.transpose(2, 3, 0, 1))
         self._B1 = np.ascontiguousarray(B1.transpose(2, 3, 0, 1))
+        # the nonzero blocks of B_0, B_1 (see _products): meridian rows of U_r, U_z, hoop of
+        # U_t, out-of-meridian rows of U_t and of U_r, U_z
+        self._Bm = self._B0[:, :, :nbu, :5].copy()
+        self._bt = self._B1[:, :, nbu:, 4].copy()
+        self._St = self._B0[:, :, nbu:, 5:].copy()
+        self._Su = self._B1[:, :, :nbu, 5:7].copy()
+        self._nbu = nbu
         self._nloc = nloc
         self.tdofs = tb.element_dofs + self.nd
         self.ldofs = np.vstack([f.udofs, self.tdofs])
@@ -164,6 +169,11 @@ class HarmonicForms:
         self.ur_dofs, self.uz_dofs = split[0], split[1]
         self.ut_dofs = np.arange(self.nt) + self.nd
         self._mass = self._mass_matrix(phu, pht)
+        self.follower = None
+        if problem._followers:
+            from pigfem.fem.buckling.follower import FollowerStiffness
+
+            self.follower = FollowerStiffness(self)
 
     # ------------------------------------------------------------------ matrices
     def _mass_matrix(self, phu, pht):
@@ -210,7 +220,39 @@ class HarmonicForms:
             raise ConvergenceError("non-finite tangent at a quadrature point of the state")
         return A5, A4, G5
 
-    def at(self, x, extra=None) -> HarmonicTangent:
+    def _products(self, A5w, A4w):
+        """Element matrices ``(nl, nl, E)`` of ``B_0^T A B_0``, ``B_0^T A B_1 + B_1^T A B_0``
+        and ``B_1^T A B_1`` summed over the quadrature points (``A`` weighted).
+
+        ``A`` is block diagonal (meridian 5 x 5, out-of-meridian 4 x 4) and the rows of
+        ``B_0``, ``B_1`` each fill one block only: ``B_0`` the meridian one for
+        ``U_r, U_z`` and the out-of-meridian one for ``U_t``, ``B_1`` the reverse (with the
+        single hoop entry ``U_t / r``). So ``K_a`` and ``K_c`` are block diagonal in
+        ``(U_r, U_z | U_t)`` and ``K_b`` couples the two groups only.
+        """
+        nbu, nl = self._nbu, self._nloc
+        A5 = np.ascontiguousarray(A5w.transpose(2, 3, 0, 1))  # (E, q, 5, 5)
+        A4 = np.ascontiguousarray(A4w.transpose(2, 3, 0, 1))  # (E, q, 4, 4)
+        Bm, bt, St, Su = self._Bm, self._bt, self._St, self._Su
+        ne = Bm.shape[0]
+        X = np.matmul(Bm, A5)  # (E, q, nbu, 5)
+        Y = np.matmul(St, A4)  # (E, q, nbt, 4)
+        swap = (0, 1, 3, 2)
+        k0 = np.zeros((ne, nl, nl))
+        k1 = np.zeros_like(k0)
+        k2 = np.zeros_like(k0)
+        k0[:, :nbu, :nbu] = np.matmul(X, Bm.transpose(swap)).sum(axis=1)
+        k0[:, nbu:, nbu:] = np.matmul(Y, St.transpose(swap)).sum(axis=1)
+        ut = np.matmul(X[..., 4].transpose(0, 2, 1), bt)  # (E, nbu, nbt)
+        tu = np.matmul(Y[..., :2], Su.transpose(swap)).sum(axis=1)  # (E, nbt, nbu)
+        k1[:, :nbu, nbu:] = ut + tu.transpose(0, 2, 1)
+        k1[:, nbu:, :nbu] = k1[:, :nbu, nbu:].transpose(0, 2, 1)
+        Z = np.matmul(Su, A4[..., :2, :2])
+        k2[:, :nbu, :nbu] = np.matmul(Z, Su.transpose(swap)).sum(axis=1)
+        k2[:, nbu:, nbu:] = np.einsum("Eq,Eqa,Eqb->Eab", A5[..., 4, 4], bt, bt)
+        return tuple(k.transpose(1, 2, 0) for k in (k0, k1, k2))
+
+    def at(self, x, extra=None, load_factor=None) -> HarmonicTangent:
         """The harmonic tangents of the state ``x`` (full DOF vector of the solver).
 
         Parameters
@@ -219,6 +261,9 @@ class HarmonicForms:
             Converged state: displacements [m] (and pressures [Pa]) of the problem.
         extra : numpy.ndarray, optional
             Diagonal stiffness [N/m] on all harmonic DOFs, added to every harmonic.
+        load_factor : float, optional
+            Load factor of the state [-]; needed when the problem has follower pressures
+            (their load stiffness scales with it).
 
         Returns
         -------
@@ -227,24 +272,14 @@ class HarmonicForms:
         x = np.asarray(x, dtype=float)
         if x.shape != (self.nd,):
             raise InputError(f"state must have {self.nd} DOFs, got shape {x.shape}")
+        if self.follower is not None and load_factor is None:
+            raise InputError("the problem has follower pressures: give the state's load_factor")
         A5, A4, G5 = self._qp_tangent(x)
         w = self.sforms.wdx
-        ne, nq = w.shape
-        A = np.zeros((ne, nq, 9, 9))
-        A[:, :, :5, :5] = (A5 * w).transpose(2, 3, 0, 1)
-        A[:, :, 5:, 5:] = (A4 * w).transpose(2, 3, 0, 1)
-        B0, B1 = self._B0, self._B1
-        nl = self._nloc
-
-        def kmat(Bl, Br):
-            BA = np.matmul(Bl, A)  # (E, q, a, d)
-            lhs = BA.transpose(0, 2, 1, 3).reshape(ne, nl, nq * 9)
-            rhs = Br.transpose(0, 2, 1, 3).reshape(ne, nl, nq * 9)
-            return np.matmul(lhs, rhs.transpose(0, 2, 1)).transpose(1, 2, 0)
-
-        k00, k01, k11 = kmat(B0, B0), kmat(B0, B1), kmat(B1, B1)
-        parts = [[k00], [k01 + k01.transpose(1, 0, 2)], [k11]]
+        ne = w.shape[0]
+        parts = [[v] for v in self._products(A5 * w, A4 * w)]
         f = self.sforms
+        B0, B1 = self._B0, self._B1
         if f.mixed:
             npb = f.Np.shape[0]
             gw = G5 * w  # (5, E, q)
@@ -261,4 +296,8 @@ class HarmonicForms:
             parts[2] += [zup, zup.transpose(1, 0, 2), zpp]
         mats = [self._pattern.matrix(v) for v in parts]
         data = tuple(m.data for m in mats)
-        return HarmonicTangent(self, data, mats[0].indices, mats[0].indptr, x, extra)
+        follower = None
+        if self.follower is not None:
+            follower = self.follower.data(x, float(load_factor))
+            data = (data[0] + follower[0], data[1] + follower[1], data[2])
+        return HarmonicTangent(self, data, mats[0].indices, mats[0].indptr, x, extra, follower)

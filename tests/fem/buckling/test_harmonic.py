@@ -79,16 +79,3 @@ def test_mounted_unloaded_disk_is_positive_definite():
     m = DiskModel(d, Hencky(12.25e6, 0.45), TipLoad(0.3), size=d.t / 2)
     eig = StabilityCheck(m.problem, mounted_disk()).check(np.zeros(m.dofs), range(0, 21))
     assert all(e.stable and e.smallest > 1e3 * ZERO_MODE for e in eig)
-
-
-def test_follower_pressure_is_refused():
-    from skfem import MeshTri
-
-    from pigfem.core.errors import InputError
-    from pigfem.fem.solid import Pressure
-
-    mesh = MeshTri.init_tensor(np.linspace(1.0, 2.0, 3), np.linspace(-0.1, 0.1, 2))
-    mesh = mesh.with_boundaries({"outer": lambda x: x[0] > 2 - 1e-9})
-    prob = SolidProblem(mesh, Hencky(1e6, 0.3), conditions=[Pressure("outer", 1e3, follower=True)])
-    with pytest.raises(InputError, match="follower"):
-        HarmonicForms(prob)

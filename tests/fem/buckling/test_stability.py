@@ -117,3 +117,64 @@ def test_harmonic_input_errors():
         forms.at(np.zeros(forms.nd)).matrix(-1)
     with pytest.raises(InputError):
         StabilityCheck(forms.problem, eigenvalues=0)
+
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_reduced_pattern_is_the_constraint_reduction(n):
+    """n = 1 of a solid plate ties U_t = -U_r on the axis (weights -1), n = 2 only selects."""
+    from pigfem.fem.buckling import ReducedPattern
+
+    forms = HarmonicForms(_plate())
+    prob = forms.problem
+    x = prob.solve(1.0).x
+    K = forms.at(x).matrix(n)
+    T = constraint_map(forms, [AxisRegularity("axis")], n)
+    red = ReducedPattern(K.indptr, K.indices, T)
+    ref = (T.T @ K @ T).toarray()
+    got = red.matrix(red.reduce(K.data)).toarray()
+    assert np.allclose(got, ref, rtol=0.0, atol=1e-12 * np.abs(ref).max())
+    # the upper triangle (read from the lower one: equal to the round-off of the symmetric
+    # sums) and the transpose map of the symmetric pattern
+    up = red.upper(red.reduce(K.data)).toarray()
+    assert np.allclose(up, np.triu(got), rtol=0.0, atol=1e-12 * np.abs(got).max())
+    d = red.reduce(K.data)
+    assert np.allclose(d[red.transpose], d, rtol=0.0, atol=1e-12 * np.abs(d).max())
+
+
+def test_inertia_only_agrees_with_the_eigenvalues():
+    """Past the n = 2 critical load of the dead-loaded ring: unstable in 2, stable in 3, 4."""
+    from skfem import MeshTri
+
+    R, h, E, nu = 1.0, 0.02, 1e6, 0.3
+    D = E * h**3 / (12 * (1 - nu**2))
+    mesh = MeshTri.init_tensor(np.linspace(R - h / 2, R + h / 2, 3), np.array([0.0, h]))
+    mesh = mesh.with_boundaries(
+        {
+            "outer": lambda x: x[0] > R + h / 2 - 1e-12,
+            "ends": lambda x: (x[1] < 1e-12) | (x[1] > h - 1e-12),
+        }
+    )
+    cond = [Fix("z", 0.0, boundary="ends"), Traction("outer", (-4 * D / R**3, 0.0))]
+    prob = SolidProblem(mesh, Hencky(E, nu), conditions=cond)
+    check = StabilityCheck(prob, [Support("z", "ends")])
+    x = prob.solve(1.2).x
+    ns = [2, 3, 4]
+    assert check.stable(x, ns) == tuple(e.stable for e in check.check(x, ns))
+    assert check.stable(x, ns) == (False, True, True)
+
+
+def test_lanczos_finds_the_eigenvalues_nearest_the_shift():
+    """Diagonal pencil: the k eigenvalues nearest sigma, with M-orthonormal vectors."""
+    from scipy.sparse.linalg import splu
+
+    from pigfem.fem.buckling.stability import _lanczos
+
+    lam = np.r_[-50.0, 0.5, 0.7, np.linspace(3.0, 40.0, 60)]
+    m = np.linspace(1.0, 2.0, lam.size)
+    K, M = sparse.diags(lam * m).tocsc(), sparse.diags(m).tocsc()
+    sigma = -1e-3
+    lu = splu((K - sigma * M).tocsc())
+    nu, vecs = _lanczos(lu.solve, M, np.random.default_rng(0).standard_normal(lam.size), 2)
+    got = np.sort(sigma + 1.0 / nu)
+    assert np.allclose(got, [0.5, 0.7], rtol=1e-10, atol=0.0)
+    assert np.allclose(vecs.T @ (M @ vecs), np.eye(2), rtol=0.0, atol=1e-10)
