@@ -10,8 +10,8 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import sparse
-from scipy.sparse import linalg as spla
+
+from pigfem.fem.control import BorderedMatrix
 
 __all__ = ["FELUPE_MISSING", "FelupeDisk", "FelupeSweep", "p2_triangle", "stock_gradient_error"]
 
@@ -312,9 +312,10 @@ class FelupeDisk:
         c = z[self.control] - target
         scale = np.linalg.norm(fint) + np.linalg.norm(fe) + self._floor
         rn = max(float(np.linalg.norm(r)) / scale, abs(c) / self._length)
-        Kff = K[self.free][:, self.free]
-        ek = sparse.csr_matrix(([1.0], ([0], [self.control])), shape=(1, self.free.size))
-        J = sparse.bmat([[Kff, -self.fext[self.free][:, None]], [ek, None]], format="csc")
+        Kff = K[self.free][:, self.free].tocsr()
+        # pigfem's block elimination and linear solver (LDL^T of the symmetric tangent), so
+        # that the two codes differ in their assembly only
+        J = BorderedMatrix(Kff, -self.fext[self.free], self.control)
         return np.append(r, c), J, rn
 
     def _newton(self, z, target):
@@ -339,12 +340,10 @@ class FelupeDisk:
             if k == opt.max_iter:
                 return None
             with np.errstate(all="ignore"):
-                try:
-                    dz = -spla.spsolve(J, r)
-                except RuntimeError:  # a singular tangent
-                    return None
-            if not np.all(np.isfinite(dz)):
+                dz = J.solve(r)  # None: a singular tangent
+            if dz is None or not np.all(np.isfinite(dz)):
                 return None
+            dz = -dz
             if e0 is None:
                 e0 = max(abs(float(dz @ r)), np.finfo(float).tiny)
             z = z + dz

@@ -30,9 +30,10 @@ the tangent, nothing of it is copied into pigfem. Both codes get the same proble
 
 pigfem runs its own :meth:`pigfem.fem.disk.tip.DiskModel.sweep`. FElupe's Newton solver has
 no load-factor unknown, so the FElupe side is driven by the bordered Newton of this module
-(scipy's sparse LU, the solver pigfem uses too) with pigfem's convergence test and pigfem's
-step schedule; the times therefore compare the assembly of residual and tangent, which is
-where the two codes differ. The two are timed alternately in one process and medians are
+with pigfem's linear solver (the block elimination of the bordered system with the LDL^T
+of the symmetric tangent), pigfem's convergence test and pigfem's step schedule; the times
+therefore compare the assembly of residual and tangent, which is where the two codes
+differ. The two are timed alternately in one process and medians are
 reported.
 """
 
@@ -198,15 +199,16 @@ def compare(
               = -\\begin{bmatrix} f_{int}(q) - \\lambda f_{ext} \\\\ q_k - \\bar u
               \\end{bmatrix}
 
-    solved by ``scipy.sparse.linalg.spsolve`` (SuperLU), as in pigfem. A state converges
+    solved by pigfem's :class:`pigfem.fem.control.BorderedMatrix` (one LDL^T of the
+    symmetric tangent, two back-substitutions), as in pigfem. A state converges
     when :math:`\\|r\\| \\le 10^{-9} (\\|f_{int}\\| + \\lambda \\|f_{ext}\\| + f_0)` and
     :math:`|\\Delta q_{k-1} \\cdot r_k| \\le 10^{-8} |\\Delta q_0 \\cdot r_0|`, pigfem's
     criteria (:func:`pigfem.fem.newton.newton`). There is no line search: where a full
     Newton step does not reduce the residual, pigfem backtracks while this driver fails the
     step and halves it, which costs a few iterations (on the 10k-DOF mesh at the first
-    target). The steps follow ``DiskModel``: quarters of the move (growing to halves) for
-    the first two targets, then the whole move per target from the secant of the last two
-    converged targets; a failed step is halved.
+    target). The steps follow ``DiskModel``: the whole move per target, predicted along
+    the secant of the last two converged targets (from the first one, the tangent step);
+    a failed step is halved.
     """
     if _felupe() is None:
         return {"skipped": FELUPE_MISSING}
