@@ -10,6 +10,8 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import sparse
+from scipy.sparse import linalg as spla
 
 from pigfem.fem.control import BorderedMatrix
 
@@ -170,6 +172,10 @@ class FelupeDisk:
     element : {"auto", "stock", "bench"}
         FElupe's ``QuadraticTriangle``, the bench's :func:`p2_triangle`, or (``"auto"``) the
         stock element when :func:`stock_gradient_error` finds its gradient right.
+    solver : {"pigfem", "superlu"}
+        The bordered Newton system solved by pigfem's block elimination with the LDL^T of
+        the symmetric tangent, or assembled and solved by ``scipy.sparse.linalg.spsolve``
+        (SuperLU, FElupe's default linear solver).
 
     Notes
     -----
@@ -181,7 +187,15 @@ class FelupeDisk:
     """
 
     def __init__(
-        self, disk, material, load, *, size: float, refine: int = 2, element: str = "auto"
+        self,
+        disk,
+        material,
+        load,
+        *,
+        size: float,
+        refine: int = 2,
+        element: str = "auto",
+        solver: str = "pigfem",
     ):
         from skfem.quadrature import get_quadrature
         from skfem.refdom import RefLine, RefTri
@@ -219,6 +233,9 @@ class FelupeDisk:
         self.mesh = fem.Mesh(points, cells, "triangle6")
         if element not in ("auto", "stock", "bench"):
             raise InputError(f"element must be 'auto', 'stock' or 'bench', got {element!r}")
+        if solver not in ("pigfem", "superlu"):
+            raise InputError(f"solver must be 'pigfem' or 'superlu', got {solver!r}")
+        self.solver = solver
         if element == "auto":
             element = "stock" if stock_gradient_error(fem) < _GRADIENT_TOL else "bench"
         self.element = element
@@ -313,10 +330,23 @@ class FelupeDisk:
         scale = np.linalg.norm(fint) + np.linalg.norm(fe) + self._floor
         rn = max(float(np.linalg.norm(r)) / scale, abs(c) / self._length)
         Kff = K[self.free][:, self.free].tocsr()
+        b = -self.fext[self.free]
+        if self.solver == "superlu":
+            ek = sparse.csr_matrix(([1.0], ([0], [self.control])), shape=(1, self.free.size))
+            J = sparse.bmat([[Kff, b[:, None]], [ek, None]], format="csc")
+            return np.append(r, c), J, rn
         # pigfem's block elimination and linear solver (LDL^T of the symmetric tangent), so
         # that the two codes differ in their assembly only
-        J = BorderedMatrix(Kff, -self.fext[self.free], self.control)
-        return np.append(r, c), J, rn
+        return np.append(r, c), BorderedMatrix(Kff, b, self.control), rn
+
+    def _solve(self, J, r):
+        """The Newton correction of the bordered system, None where it is singular."""
+        if self.solver == "pigfem":
+            return J.solve(r)
+        try:
+            return spla.spsolve(J, r)
+        except RuntimeError:
+            return None
 
     def _newton(self, z, target):
         """Newton on the bordered system; ``(z, iterations)`` or None when it fails."""
@@ -340,7 +370,7 @@ class FelupeDisk:
             if k == opt.max_iter:
                 return None
             with np.errstate(all="ignore"):
-                dz = J.solve(r)  # None: a singular tangent
+                dz = self._solve(J, r)  # None: a singular tangent
             if dz is None or not np.all(np.isfinite(dz)):
                 return None
             dz = -dz

@@ -33,8 +33,9 @@ no load-factor unknown, so the FElupe side is driven by the bordered Newton of t
 with pigfem's linear solver (the block elimination of the bordered system with the LDL^T
 of the symmetric tangent), pigfem's convergence test and pigfem's step schedule; the times
 therefore compare the assembly of residual and tangent, which is where the two codes
-differ. The two are timed alternately in one process and medians are
-reported.
+differ. A third sweep runs FElupe with its default solver (SuperLU on the assembled
+bordered matrix), the comparison a FElupe user would see. The codes are timed alternately
+in one process and medians are reported.
 """
 
 from __future__ import annotations
@@ -92,7 +93,7 @@ def _compare_mesh(size, targets, report_at, repeat, refine, stock_check) -> dict
     material = NeoHooke.from_E_nu(E_DISK, NU_DISK)
     load = TipLoad(mu=0.3, patch="corner", corner_fraction=0.3)
     setup = {"pigfem": [], "felupe": []}
-    times = {"pigfem": [], "felupe": []}
+    times = {"pigfem": [], "felupe": [], "felupe_superlu": []}
     pig = fel = None
     for _ in range(repeat):
         # alternate the codes, so drifts of the machine's speed hit both alike
@@ -108,9 +109,15 @@ def _compare_mesh(size, targets, report_at, repeat, refine, stock_check) -> dict
         t0 = time.perf_counter()
         fel = peer.sweep(targets)
         times["felupe"].append(time.perf_counter() - t0)
+        # FElupe with its own default linear solver on the assembled bordered matrix
+        lu = FelupeDisk(disk, material, load, size=size, refine=refine, solver="superlu")
+        t0 = time.perf_counter()
+        fel_lu = lu.sweep(targets)
+        times["felupe_superlu"].append(time.perf_counter() - t0)
     ps = _pigfem_stats(pig)
     out_p = _stats(times["pigfem"], ps["iterations"], ps["steps"])
     out_f = _stats(times["felupe"], fel.newton_iterations, fel.steps)
+    out_lu = _stats(times["felupe_superlu"], fel_lu.newton_iterations, fel_lu.steps)
     fc_p = np.array([p.fcirc for p in pig.points])
     fc_f = np.array(fel.fcirc)
     idx = [int(np.argmin(np.abs(np.asarray(targets) - a))) for a in report_at]
@@ -134,6 +141,8 @@ def _compare_mesh(size, targets, report_at, repeat, refine, stock_check) -> dict
         "setup_s": (statistics.median(setup["pigfem"]), statistics.median(setup["felupe"])),
         "pigfem": out_p,
         "felupe": out_f,
+        "felupe_superlu": out_lu,
+        "superlu_fcirc_rel_diff": float(np.max(np.abs(np.array(fel_lu.fcirc) - fc_f) / fc_f)),
         "fcirc_pigfem": fc_p[idx].tolist(),
         "fcirc_rel_diff": ((fc_f[idx] - fc_p[idx]) / fc_p[idx]).tolist(),
         "fcirc_max_rel_diff_all_targets": float(np.max(np.abs(fc_f - fc_p) / fc_p)),
@@ -177,7 +186,11 @@ def compare(
         wall time of the sweep [s]), ``*_setup_s`` (mesh, spaces, load vector [s]),
         ``*_iterations_per_target_mean`` / ``_max``, ``*_steps_total``,
         ``*_s_per_iteration`` [s]; ``felupe_over_pigfem_sweep`` (time ratio) and
-        ``felupe_over_pigfem_per_iteration``; ``fcirc_pigfem_N_per_rad_<dofs>`` and
+        ``felupe_over_pigfem_per_iteration``; the same FElupe sweep with SuperLU on the
+        assembled bordered matrix (FElupe's default solver): ``felupe_superlu_sweep_s``,
+        ``felupe_superlu_s_per_iteration``, ``felupe_superlu_over_pigfem_sweep`` and
+        ``felupe_superlu_fcirc_rel_diff`` (against the LDL^T sweep [-]);
+        ``fcirc_pigfem_N_per_rad_<dofs>`` and
         ``fcirc_rel_diff_<dofs>`` (FElupe minus pigfem over pigfem [-]) at ``report_at``;
         ``internal_force_rel_diff`` and ``load_vector_rel_diff``: max-norm differences [-]
         of the two codes' internal forces at FElupe's last state and of their load
@@ -247,6 +260,12 @@ def compare(
     out["felupe_over_pigfem_per_iteration"] = [
         r["felupe"]["s_per_iteration"] / r["pigfem"]["s_per_iteration"] for r in rows
     ]
+    for key in ("sweep_s", "s_per_iteration"):
+        out[f"felupe_superlu_{key}"] = [r["felupe_superlu"][key] for r in rows]
+    out["felupe_superlu_over_pigfem_sweep"] = [
+        r["felupe_superlu"]["sweep_s"] / r["pigfem"]["sweep_s"] for r in rows
+    ]
+    out["felupe_superlu_fcirc_rel_diff"] = [r["superlu_fcirc_rel_diff"] for r in rows]
     out["fcirc_at_pct"] = list(report_at)
     for r in rows:
         n = r["dofs"][0]

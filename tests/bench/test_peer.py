@@ -25,6 +25,9 @@ def test_fcirc_agrees_with_felupe_on_a_coarse_mesh():
     assert out["fcirc_max_rel_diff_all_targets"][0] < FCIRC_RTOL
     assert out["load_vector_rel_diff"][0] < FCIRC_RTOL
     assert out["felupe_sweep_s"][0] > 0 and out["pigfem_s_per_iteration"][0] > 0
+    # FElupe with SuperLU reaches the same states as with pigfem's LDL^T
+    assert out["felupe_superlu_fcirc_rel_diff"][0] < FCIRC_RTOL
+    assert out["felupe_superlu_over_pigfem_sweep"][0] > 0
 
 
 def test_bench_p2_element_has_the_derivatives_of_its_shape_functions():
