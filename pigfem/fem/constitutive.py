@@ -526,41 +526,47 @@ class MooneyRivlinModel(Model):
 
     def deviatoric_active(self, F, tangent: bool = True):
         a, b = self.C10, self.C01
+        # neo-Hooke (C01 = 0) has no I2 term: its invariant, stress and Hessian are skipped
+        with_i2 = b != 0.0
         C = np.einsum("kI...,kJ...->IJ...", F, F)
-        B = np.einsum("iK...,jK...->ij...", F, F)
         I1 = np.trace(C)
-        I2 = 0.5 * (I1**2 - np.einsum("ij...,ji...->...", C, C))
         Finv, J = inv3(F)
         if np.any(J <= 0.0):
             raise _inverted()
-        j23, j43 = J ** (-2.0 / 3.0), J ** (-4.0 / 3.0)
-        W = a * (j23 * I1 - 3.0) + b * (j43 * I2 - 3.0)
-        W1, W2 = a * j23, b * j43
-        WJ = -2.0 / 3.0 * a * j23 * I1 / J - 4.0 / 3.0 * b * j43 * I2 / J
+        j23 = J ** (-2.0 / 3.0)
+        W = a * (j23 * I1 - 3.0)
+        W1 = a * j23
+        WJ = -2.0 / 3.0 * a * j23 * I1 / J
         W1J = -2.0 / 3.0 * a * j23 / J
-        W2J = -4.0 / 3.0 * b * j43 / J
-        WJJ = 10.0 / 9.0 * a * j23 * I1 / J**2 + 28.0 / 9.0 * b * j43 * I2 / J**2
-        FC = np.einsum("iK...,KJ...->iJ...", F, C)
+        WJJ = 10.0 / 9.0 * a * j23 * I1 / J**2
         d1 = 2.0 * F
-        d2 = 2.0 * (I1 * F - FC)
         dJ = J * np.swapaxes(Finv, 0, 1)
-        P = W1 * d1 + W2 * d2 + WJ * dJ
+        P = W1 * d1 + WJ * dJ
+        if with_i2:
+            B = np.einsum("iK...,jK...->ij...", F, F)
+            I2 = 0.5 * (I1**2 - np.einsum("ij...,ji...->...", C, C))
+            j43 = J ** (-4.0 / 3.0)
+            W = W + b * (j43 * I2 - 3.0)
+            W2 = b * j43
+            WJ2 = -4.0 / 3.0 * b * j43 * I2 / J
+            W2J = -4.0 / 3.0 * b * j43 / J
+            WJJ = WJJ + 28.0 / 9.0 * b * j43 * I2 / J**2
+            d2 = 2.0 * (I1 * F - np.einsum("iK...,KJ...->iJ...", F, C))
+            P = P + W2 * d2 + WJ2 * dJ
+            WJ = WJ + WJ2
         if not tangent:
             return W, P, None
         # the tangent on the active (in-plane + hoop) components only: 25 of 81 entries
         i, j = _ACT_I, _ACT_J
-        d15, d25, dJ5 = d1[i, j], d2[i, j], dJ[i, j]
-        # neo-Hooke (C01 = 0) has no I2 term: its Hessian is not needed
-        dik, djl, dd2 = invariant_hessians(F, C, B, I1, i, j, second=b != 0.0)
-        ddJ = det_hessian(Finv, J, i, j)
-        A5 = (
-            W1 * 2.0 * dik * djl
-            + (W2 * dd2 if dd2 is not None else 0.0)
-            + WJ * ddJ
-            + W1J * (d15[:, None] * dJ5[None, :] + dJ5[:, None] * d15[None, :])
-            + W2J * (d25[:, None] * dJ5[None, :] + dJ5[:, None] * d25[None, :])
-            + WJJ * dJ5[:, None] * dJ5[None, :]
-        )
+        d15, dJ5 = d1[i, j], dJ[i, j]
+        dik, djl, dd2 = invariant_hessians(F, C, B if with_i2 else None, I1, i, j, with_i2)
+        A5 = W1 * 2.0 * dik * djl
+        A5 = A5 + WJ * det_hessian(Finv, J, i, j)
+        A5 += W1J * (d15[:, None] * dJ5[None, :] + dJ5[:, None] * d15[None, :])
+        A5 += WJJ * dJ5[:, None] * dJ5[None, :]
+        if with_i2:
+            d25 = d2[i, j]
+            A5 += W2 * dd2 + W2J * (d25[:, None] * dJ5[None, :] + dJ5[:, None] * d25[None, :])
         return W, P, A5
 
     def deviatoric(self, F, tangent: bool = True):
