@@ -21,7 +21,9 @@ the two models differ in the contact geometry (a sharp corner against a wedge fo
 with a flat land), not in the film physics. A chamfered FE rim (``get_disk(...,
 chamfer=c)``, a worn land parallel to the wall) lets the film in: with a 2 mm chamfer on
 the coarse mesh the film carries several percent of the wall force at 10 m/s and mu falls
-below mu_dry, the way towards the Winkler footprint.
+below mu_dry, the way towards the Winkler footprint; these chamfered-rim numbers are not
+mesh-converged (they move by a factor of 2 or more as the rim is refined,
+``fe_ehl_convergence``).
 """
 
 from __future__ import annotations

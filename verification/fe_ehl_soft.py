@@ -16,9 +16,27 @@ finest arc; the fitted exponent is 0.62 against 0.6 (the FE contact is finite: a
 the film is still 5 % above the asymptote). h_c/h_min = 1.27 as the two asymptotes give
 (1.28). The two ways of applying the film (follower pressure on the body surface with the
 body-side shear, or wall-normal pressure with the wall-side shear) give the same friction
-within 1 %, as the film's momentum balance requires. Not done: the comparison with a
-Winkler film of matching stiffness (pigfem's Winkler-EHL has the rim's wedge footprint,
-not a cylinder).
+within 1 %, as the film's momentum balance requires.
+
+Beside it, pigfem's Winkler-EHL line contact (:mod:`pigfem.lubrication.line_ehl`: the
+same radius, load, viscosity, flooded inlet and Reynolds cavitation condition) with the
+stiffness the thesis's rule gives the FE cylinder's Hertz contact (App. D.2:
+:math:`k = K_2/a`, :math:`K_2 = 1.013 E^*`, ``a`` the Winkler half-width at the load;
+the FE cylinder reproduces Hertz's half-width and peak pressure, case ``hertz_cylinder``),
+not fitted to a film. Findings (full level): the two films agree at 1 m/s (h_min within
+1 %, h_c within 8 %) and part as the speed falls: the Winkler film is 6 %, 15 %, 27 %,
+41 % thicker in h_min at 0.3, 0.1, 0.03, 0.01 m/s (h_c 3 % to 25 %). The exponents
+differ: 0.54 for the Winkler h_min(U) against 0.62 for the FE. This is the known
+limitation of a Winkler foundation, not a stiffness choice: its deflection is local, so
+the inlet gap closes linearly outside the dry contact and the film scales as
+:math:`(\\eta U R/(k a))^{1/2}` (the Poiseuille flow at the dry edge's pressure slope
+:math:`ka/R`), while the half-space deflects ahead of the contact (the inlet gap closes
+as :math:`(|z|-a)^{3/2}`) and its film goes as :math:`U^{0.6}`. No constant stiffness
+closes a gap in the exponent: the two Hertz matches that bracket the thesis's constant
+(:math:`K_2 = 3\\pi/8\\,E^*` and :math:`8/(3\\pi)\\,E^*`) move the Winkler film by -7 %
+and +9 % only. Checked: the exponent gap FE minus Winkler against the asymptotes' 0.1
+(within 0.05: both exponents lie a few hundredths above their asymptotes at g_E 8-80);
+the FE-Winkler differences themselves are reported.
 """
 
 from __future__ import annotations
@@ -30,7 +48,7 @@ from pigfem.verify import Case, compare
 NAME = "fe_ehl_soft"
 SOURCE = (
     "Herrebrugh (1968) via Johnson (1985) / Hamrock (2004) regime fit g_H = 3.10 g_E^0.8; "
-    "Moes (1992) central film H = 2.621 M^-1/5"
+    "Moes (1992) central film H = 2.621 M^-1/5; pigfem Winkler-EHL line contact"
 )
 R, E, NU, LOAD, ETA = 0.01, 12.25e6, 0.45, 1000.0, 0.1
 SPEEDS = {"quick": (1.0, 0.3, 0.1), "full": (1.0, 0.3, 0.1, 0.03, 0.01)}
@@ -44,6 +62,18 @@ EXPONENT, EXPONENT_TOL = 0.6, 0.04
 MOMENTUM_TOL = 0.02
 #: the applied load is carried by the film: the Newton tolerance
 LOAD_TOL = 1e-6
+#: Winkler-EHL beside: nodes of its uniform grid on the FE film arc (h_min grid-converged
+#: to 1e-4 at 1601 nodes down to 0.1 m/s, at 3201 down to 0.01 m/s)
+WINKLER_NODES = {"quick": 1601, "full": 3201}
+#: FE vs Winkler is reported, not checked (different elasticity): within 10 % reads
+#: "agrees", beyond it "differs"
+WINKLER_REPORT_TOL = 0.10
+#: the soft-limit exponents of h_min(U): 0.6 for the half-space (Herrebrugh), 0.5 for the
+#: Winkler foundation (line_ehl Notes); at g_E 8-80 each lies a few hundredths above its
+#: asymptote (FE 0.03, Winkler 0.04-0.06 measured), so their gap is 0.1 within 0.05
+EXPONENT_GAP, EXPONENT_GAP_TOL = 0.1, 0.05
+#: K2/E* of the two Hertz matches (App. D.2) that bracket the thesis's mean 1.013
+WINKLER_BRACKET = {"3 pi/8 (Hertz a)": 3 * np.pi / 8, "8/(3 pi) (Hertz p0)": 8 / (3 * np.pi)}
 
 
 def compute(level):
@@ -116,6 +146,9 @@ def compute(level):
     )
     series["h_min"] = {"x": u, "y": hmin, "fit": fit_min}
     series["h_central"] = {"x": u, "y": hc, "fit": fit_c}
+    w_results, w_series = _winkler(level, cyl, rs, slope)
+    results += w_results
+    series.update(w_series)
     for r in (rs[0], rs[-1]):
         series[f"profile_{r.speed:g}"] = {"x": r.z.tolist(), "y": r.p.tolist(), "h": r.h.tolist()}
     if level == "full":
@@ -138,6 +171,110 @@ def compute(level):
     return {"results": results, "series": series}
 
 
+def _winkler(level, cyl, rs, fe_slope):
+    """pigfem's Winkler-EHL cylinder with the Hertz-matched stiffness, beside the FE film.
+
+    Same radius, load, viscosity and speeds; its film spans the FE film arc (the same
+    flooded inlet); stiffness :func:`~pigfem.lubrication.line_contact.winkler_stiffness`
+    (thesis App. D.2, K2 = 1.013 E*, the FE cylinder's Hertz contact), not fitted to a film.
+    """
+    from pigfem.lubrication import WinklerCylinder, solve_line_ehl, winkler_stiffness
+    from pigfem.lubrication.footprint import WINKLER_CONSTANT
+    from pigfem.verify import timed
+
+    e_star = E / (1.0 - NU**2)
+    k_matched = winkler_stiffness(LOAD, R, e_star)
+    n = WINKLER_NODES[level]
+    w = cyl.contact_width
+
+    def winkler(constant, speed):
+        k = winkler_stiffness(LOAD, R, e_star, constant)
+        return timed(
+            solve_line_ehl,
+            WinklerCylinder(R, k, LOAD, ETA, inlet=-w, outlet=w),
+            speed,
+            n_nodes=n,
+        )
+
+    results, hmin, hc, u, profiles = [], [], [], [], {}
+    for r in rs:
+        sol, dt = winkler(WINKLER_CONSTANT, r.speed)
+        note = (
+            f"Winkler k = {k_matched:.4g} Pa/m, {n} nodes, {sol.iterations} Newton "
+            f"iterations; FE/Winkler - 1 = {{:+.3f}}"
+        )
+        for key, fe in (("h_min", r.h_min), ("h_central", r.h_central)):
+            results.append(
+                compare(
+                    NAME,
+                    f"Winkler-EHL vs FE: {key} at {r.speed:g} m/s [m]",
+                    getattr(sol, key),
+                    fe,
+                    WINKLER_REPORT_TOL,
+                    resolution=float(w / (n - 1)),
+                    dofs=n,
+                    runtime_s=dt,
+                    source="pigfem Winkler-EHL line contact, Hertz-matched stiffness",
+                    note=note.format(fe / getattr(sol, key) - 1.0),
+                    informational=True,
+                )
+            )
+        hmin.append(sol.h_min)
+        hc.append(sol.h_central)
+        u.append(r.speed)
+        if r is rs[0] or r is rs[-1]:
+            profiles[f"winkler_profile_{r.speed:g}"] = {"x": sol.z.tolist(), "y": sol.p.tolist()}
+    slope = float(np.polyfit(np.log(u), np.log(hmin), 1)[0])
+    results.append(
+        compare(
+            NAME,
+            "Winkler-EHL: exponent of h_min(U) [-]",
+            slope,
+            0.5,
+            EXPONENT_GAP_TOL,
+            kind="abs",
+            source="Winkler soft-limit scaling h ~ (eta U R / (k a))^(1/2)",
+            note=f"least squares over {len(u)} speeds; the asymptote is reached below 1e-3 m/s",
+            informational=True,
+        )
+    )
+    results.append(
+        compare(
+            NAME,
+            "exponent gap of h_min(U), FE minus Winkler [-]",
+            fe_slope - slope,
+            EXPONENT_GAP,
+            EXPONENT_GAP_TOL,
+            kind="abs",
+            source="half-space U^0.6 (Herrebrugh) vs Winkler U^0.5",
+            note="the nonlocal inlet deflection of the half-space: no stiffness closes it",
+        )
+    )
+    slow = rs[-1]
+    for label, constant in WINKLER_BRACKET.items():
+        sol, dt = winkler(constant, slow.speed)
+        results.append(
+            compare(
+                NAME,
+                f"Winkler-EHL K2 = {label} vs FE: h_min at {slow.speed:g} m/s [m]",
+                sol.h_min,
+                slow.h_min,
+                WINKLER_REPORT_TOL,
+                dofs=n,
+                runtime_s=dt,
+                source="pigfem Winkler-EHL line contact",
+                note="h ~ K2^(-1/2): the two Hertz matches move the film by -7 % and +9 %",
+                informational=True,
+            )
+        )
+    series = {
+        "winkler_h_min": {"x": u, "y": hmin},
+        "winkler_h_central": {"x": u, "y": hc},
+        **profiles,
+    }
+    return results, series
+
+
 def figures(run, outdir):
     import matplotlib
 
@@ -150,12 +287,18 @@ def figures(run, outdir):
         c = s[key]
         ax[0].loglog(c["x"], np.asarray(c["y"]) * 1e6, style, label=f"FE {key}")
         ax[0].loglog(c["x"], np.asarray(c["fit"]) * 1e6, "--", label=f"fit {key}")
+        wk = s.get(f"winkler_{key}")
+        if wk:
+            ax[0].loglog(wk["x"], np.asarray(wk["y"]) * 1e6, ":", label=f"Winkler {key}")
     ax[0].set(xlabel="sliding speed [m/s]", ylabel="film [um]", title="soft cylinder")
     ax[0].legend(fontsize=7)
     for key, c in s.items():
         if key.startswith("profile_"):
             z = np.asarray(c["x"]) * 1e3
-            ax[1].plot(z, np.asarray(c["y"]) / 1e6, label=f"p at {key[8:]} m/s")
+            ax[1].plot(z, np.asarray(c["y"]) / 1e6, label=f"FE p at {key[8:]} m/s")
+        elif key.startswith("winkler_profile_"):
+            z = np.asarray(c["x"]) * 1e3
+            ax[1].plot(z, np.asarray(c["y"]) / 1e6, ":", label=f"Winkler p at {key[16:]} m/s")
     ax[1].set(xlabel="x [mm]", ylabel="pressure [MPa]")
     ax[1].legend(fontsize=7)
     fig.tight_layout()
@@ -167,18 +310,22 @@ def figures(run, outdir):
 
 CASE = Case(
     name=NAME,
-    title="Lubricated FE contact: soft cylinder vs the isoviscous-elastic line-contact fits",
+    title=(
+        "Lubricated FE contact: soft cylinder vs the isoviscous-elastic line-contact fits "
+        "and the Winkler-EHL cylinder"
+    ),
     source=SOURCE,
     description=__doc__.strip(),
     tolerance_reason=(
         "8 %: the fits are g_E -> inf asymptotes, the FE contact at g_E 8-80 is finite and "
         "its arc discretized; exponent 0.6 within 0.04; "
-        "load: Newton tolerance; film momentum 2 %"
+        "load: Newton tolerance; film momentum 2 %; FE vs Winkler reported (10 % marks "
+        "agreement), their exponent gap 0.1 within 0.05"
     ),
     compute=compute,
     ladders={
-        "quick": "arc refine 4, 1 / 0.3 / 0.1 m/s",
-        "full": "arc refine 6, 1 to 0.01 m/s (two decades)",
+        "quick": "arc refine 4, 1 / 0.3 / 0.1 m/s; Winkler 1601 nodes",
+        "full": "arc refine 6, 1 to 0.01 m/s (two decades); Winkler 3201 nodes",
     },
     figures=figures,
 )

@@ -1,5 +1,6 @@
 """Lubrication of the disk rim: the Reynolds equation, the Winkler soft-EHL model
-(thesis Ch. 5), the thesis's fixed-point scheme and the Stribeck curve."""
+(thesis Ch. 5), the thesis's fixed-point scheme and the Stribeck curve; the Winkler
+soft-EHL line contact (a cylinder on a flat) beside it."""
 
 from pigfem.core.lazy import lazy_exports
 
@@ -26,6 +27,12 @@ __all__, __getattr__, __dir__ = lazy_exports(
         "fv_rows": "reynolds",
         "reynolds_pressure": "reynolds",
         "slider_pressure": "reynolds",
+        "DryLineContact": "line_contact",
+        "LineEHLSolution": "line_contact",
+        "WinklerCylinder": "line_contact",
+        "dry_line_contact": "line_contact",
+        "winkler_stiffness": "line_contact",
+        "solve_line_ehl": "line_ehl",
         "FixedPointResult": "fixed_point",
         "fixed_point_solve": "fixed_point",
     },
