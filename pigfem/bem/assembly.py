@@ -206,8 +206,8 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
     def kernel(r, n):
         return kelvin_UT(r, n, nu, ls)
 
-    def kernel_first(r, n):
-        return kelvin_UT(r, n, nu, ls, components_first=True)
+    def kernel_first(r, n, w):
+        return kelvin_UT(r, n, nu, ls, components_first=True, scale=w)
 
     block = max(1, _BLOCK_POINTS // (4 * n_el))
 
@@ -291,17 +291,22 @@ def solve_system(A: np.ndarray, b: np.ndarray) -> np.ndarray:
         If the reciprocal condition number is below ``RCOND_MIN`` (typically a body without
         enough displacement constraints to remove its rigid-body motions).
     """
-    scale = np.abs(A).max(axis=0)
+    absA = np.abs(A)
+    if not np.all(np.isfinite(absA)):
+        raise InputError("BEM system has non-finite entries")
+    scale = absA.max(axis=0)
     if np.any(scale == 0):
         raise InputError("BEM system has an empty column (an unconstrained unknown)")
+    # the 1-norm of the column-equilibrated matrix, for the condition estimate
+    anorm = float((absA.sum(axis=0) / scale).max())
+    del absA
     # the scaled copy in Fortran order, LAPACK's own: getrf factorizes it in place instead
     # of transposing a C-ordered copy first
     As = np.empty_like(A, dtype=float, order="F")
     np.divide(A, scale, out=As)
-    anorm = np.abs(As).sum(axis=0).max()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sla.LinAlgWarning)
-        lu, piv = sla.lu_factor(As, overwrite_a=True, check_finite=True)
+        lu, piv = sla.lu_factor(As, overwrite_a=True, check_finite=False)
     rcond, _ = sla.lapack.dgecon(lu, anorm, norm="1")
     if not rcond > RCOND_MIN:
         raise InputError(

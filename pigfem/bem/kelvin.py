@@ -134,6 +134,7 @@ def kelvin_UT(
     nu: float,
     length_scale: float = 1.0,
     components_first: bool = False,
+    scale=None,
 ) -> np.ndarray:
     """:func:`kelvin_U` and :func:`kelvin_T` together, sharing the geometry (assembly hot path).
 
@@ -150,6 +151,9 @@ def kelvin_UT(
     components_first : bool
         Return the components on the leading axes, ``(2, 2, 2, ...)``, contiguous per
         component (for sums over the points that follow), instead of a view with them last.
+    scale : ndarray, optional
+        Factor broadcastable to ``r.shape[:-1]`` multiplying every component (a quadrature
+        weight), folded into the kernels' constants at no extra pass.
 
     Returns
     -------
@@ -171,6 +175,9 @@ def kelvin_UT(
     # component-first buffer: each component is written contiguously
     buf = np.empty((2, 2, 2, *d2.shape))
     cu = 1.0 / (8.0 * np.pi * (1.0 - nu))
+    ct = -1.0 / (4.0 * np.pi * (1.0 - nu))
+    if scale is not None:
+        cu, ct = cu * scale, ct * scale
     lg = np.log(d2 / length_scale**2)
     lg *= -0.5 * (3.0 - 4.0 * nu) * cu
     rxy = rx * ry
@@ -181,7 +188,7 @@ def kelvin_UT(
     np.multiply(rxy, cu, out=buf[0, 0, 1])
     buf[0, 1, 0] = buf[0, 0, 1]
     a = 1.0 - 2.0 * nu
-    inv *= -1.0 / (4.0 * np.pi * (1.0 - nu))
+    inv *= ct
     cdr = rx * n[..., 0] + ry * n[..., 1]
     cdr *= inv
     np.multiply(cdr, a + 2.0 * rx * rx, out=buf[1, 0, 0])

@@ -193,10 +193,11 @@ def integrate_dense_far(
     x0 : ndarray, shape (C, 2)
         Source points [m].
     kernel : callable
-        ``kernel(r, n)`` with ``r`` and ``n`` of shape (C, M, 2), called once per Gauss
-        point, returning its components first, ``(*K, C, M)`` (as
-        ``kelvin_UT(..., components_first=True)``): the sums then run on contiguous arrays
-        (the assembly's hot path).
+        ``kernel(r, n, w)`` with ``r`` and ``n`` of shape (C, M, 2) and the quadrature
+        weight ``w`` of shape (M,) to multiply it by, called once per Gauss point,
+        returning its components first, ``(*K, C, M)`` (as
+        ``kelvin_UT(..., components_first=True, scale=w)``): the sums then run on
+        contiguous arrays (the assembly's hot path).
     kind : {"far", "distant"}
         The Gauss rule of :func:`pair_rule` (``"distant"``: 3 points, for the pairs beyond
         :data:`DISTANT_RATIO`).
@@ -218,12 +219,11 @@ def integrate_dense_far(
     out = None
     for q in range(xq.size):  # a few Gauss points: each one array expression over all pairs
         x = a + (b - a) * (0.5 * (1.0 + xq[q]))
-        kv = kernel(x[None] - x0[:, None, :], normals)
+        kv = kernel(x[None] - x0[:, None, :], normals, wj[q])  # already times w_j
         if out is None:
             out = np.zeros((2, *kv.shape))
         i12, i2 = out
-        # kv w_j and then (kv w_j) N_2 = kv w_2, in place: no temporaries of the pair size
-        kv *= wj[q]
+        # then (kv w_j) N_2 = kv w_2, in place: no temporaries of the pair size
         i12 += kv
         kv *= n2[q]
         i2 += kv

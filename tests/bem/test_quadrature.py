@@ -18,7 +18,7 @@ def test_dense_far_rule_is_the_pairwise_far_rule():
     mesh = _mesh()
     x0 = mesh.nodes[:5]
     first = integrate_dense_far(
-        mesh, x0, lambda r, n: kelvin_UT(r, n, 0.3, 4.0, components_first=True)
+        mesh, x0, lambda r, n, w: kelvin_UT(r, n, 0.3, 4.0, components_first=True, scale=w)
     )
     assert first.shape == (2, 2, 2, 2, 5, mesh.n_elements)
     last = np.moveaxis(first, (-2, -1), (0, 1))
