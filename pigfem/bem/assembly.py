@@ -292,28 +292,29 @@ def solve_system(A: np.ndarray, b: np.ndarray) -> np.ndarray:
         enough displacement constraints to remove its rigid-body motions).
     """
     absA = np.abs(A)
-    if not np.all(np.isfinite(absA)):
-        raise InputError("BEM system has non-finite entries")
     scale = absA.max(axis=0)
+    # a NaN or inf entry makes its column's maximum NaN or inf
+    if not np.all(np.isfinite(scale)):
+        raise InputError("BEM system has non-finite entries")
     if np.any(scale == 0):
         raise InputError("BEM system has an empty column (an unconstrained unknown)")
     # the 1-norm of the column-equilibrated matrix, for the condition estimate
     anorm = float((absA.sum(axis=0) / scale).max())
     del absA
-    # the scaled copy in Fortran order, LAPACK's own: getrf factorizes it in place instead
-    # of transposing a C-ordered copy first
-    As = np.empty_like(A, dtype=float, order="F")
-    np.divide(A, scale, out=As)
+    # the scaled copy (C order) is, read in Fortran order, its transpose M = As^T: LAPACK
+    # factorizes M in place with no transposing copy, and As x = M^T x = b is solved with
+    # the transposed factors; the 1-norm of As is the infinity norm of M
+    As = np.divide(A, scale)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sla.LinAlgWarning)
-        lu, piv = sla.lu_factor(As, overwrite_a=True, check_finite=False)
-    rcond, _ = sla.lapack.dgecon(lu, anorm, norm="1")
+        lu, piv = sla.lu_factor(As.T, overwrite_a=True, check_finite=False)
+    rcond, _ = sla.lapack.dgecon(lu, anorm, norm="I")
     if not rcond > RCOND_MIN:
         raise InputError(
             f"BEM system is singular (rcond {rcond:.1e}): constrain the rigid-body motions "
             "with displacement conditions"
         )
-    x = sla.lu_solve((lu, piv), b)
+    x = sla.lu_solve((lu, piv), b, trans=1)
     return x / (scale if x.ndim == 1 else scale[:, None])
 
 

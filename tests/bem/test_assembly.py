@@ -112,3 +112,18 @@ def test_bad_material_and_conditions_raise_named_errors():
         solve(mesh, BoundaryConditions.traction_free(mesh.n_nodes), 1.0, 0.3)
     with pytest.raises(InputError, match="shape"):
         solve(mesh, BoundaryConditions.traction_free(3), 1.0, 0.3)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_solve_system_refuses_non_finite_and_empty_systems(bad):
+    from pigfem.bem.assembly import solve_system
+
+    A = np.eye(4) + 0.1
+    x = solve_system(A, np.ones(4))
+    assert np.allclose(A @ x, 1.0, rtol=0.0, atol=1e-12)
+    A[2, 1] = bad
+    with pytest.raises(InputError, match="non-finite"):
+        solve_system(A, np.ones(4))
+    A[:, 1] = 0.0
+    with pytest.raises(InputError, match="empty column"):
+        solve_system(A, np.ones(4))
