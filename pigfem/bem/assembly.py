@@ -50,8 +50,10 @@ __all__ = [
     "solve_system",
 ]
 
-#: quadrature points per assembly block (bounds the memory of one vectorized block to ~50 MB)
-_BLOCK_POINTS = 2**17
+#: quadrature points per assembly block: bounds the memory of one vectorized block to about
+#: 100 MB (two threads: 200 MB); larger blocks spend less of their time between array
+#: operations, where the two threads wait for each other
+_BLOCK_POINTS = 2**18
 #: reciprocal condition number below which the system is refused as singular
 RCOND_MIN = 1e-14
 
