@@ -27,7 +27,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 
 from pigfem.bem.geometry import BoundaryMesh
-from pigfem.bem.kelvin import check_nu, kelvin_UT
+from pigfem.bem.kelvin import check_nu, kelvin_UT, kelvin_UT_components
 from pigfem.bem.quadrature import (
     DISTANT_RATIO,
     NEAR_LIMIT,
@@ -208,8 +208,8 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
     def kernel(r, n):
         return kelvin_UT(r, n, nu, ls)
 
-    def kernel_first(r, n, w):
-        return kelvin_UT(r, n, nu, ls, components_first=True, scale=w)
+    def kernel_first(dx, dy, nx, ny, w):
+        return kelvin_UT_components(dx, dy, nx, ny, nu, ls, scale=w)
 
     block = max(1, _BLOCK_POINTS // (4 * n_el))
 

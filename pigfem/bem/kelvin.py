@@ -21,6 +21,7 @@ __all__ = [
     "kelvin_T",
     "kelvin_U",
     "kelvin_UT",
+    "kelvin_UT_components",
     "stokes_pressure",
     "stokeslet",
     "stresslet",
@@ -168,41 +169,97 @@ def kelvin_UT(
     Eqs. 11.41-11.42); written into one preallocated array to halve the temporaries.
     """
     r = np.asarray(r, dtype=float)
-    d2 = r[..., 0] ** 2 + r[..., 1] ** 2
-    inv = 1.0 / np.sqrt(d2)
-    rx = r[..., 0] * inv
-    ry = r[..., 1] * inv
-    # component-first buffer: each component is written contiguously
-    buf = np.empty((2, 2, 2, *d2.shape))
+    n = np.asarray(n, dtype=float)
+    buf = kelvin_UT_components(r[..., 0], r[..., 1], n[..., 0], n[..., 1], nu, length_scale, scale)
+    if components_first:
+        return buf
+    return np.moveaxis(buf, (0, 1, 2), (-3, -2, -1))
+
+
+def kelvin_UT_components(dx, dy, nx, ny, nu: float, length_scale: float = 1.0, scale=None):
+    """:func:`kelvin_UT` from the components of ``r`` and ``n``, components first.
+
+    Parameters
+    ----------
+    dx, dy : ndarray
+        Components of field point minus source point [m], one shape (contiguous arrays
+        keep every operation on contiguous memory: the dense far field's hot path).
+    nx, ny : ndarray
+        Components of the unit outward normal at the field point [-], broadcastable to it.
+    nu : float
+        Poisson's ratio [-].
+    length_scale : float
+        Length [m] in ``ln(r / length_scale)``.
+    scale : ndarray, optional
+        Factor broadcastable to ``dx`` multiplying every component (a quadrature weight),
+        folded into the kernels' constants.
+
+    Returns
+    -------
+    ndarray, shape (2, 2, 2, *dx.shape)
+        ``[0]`` is ``U`` (per unit shear modulus), ``[1]`` is ``T``.
+
+    Notes
+    -----
+    The formulas of :func:`kelvin_U` and :func:`kelvin_T` (Brebbia, Telles & Wrobel 1984,
+    Eqs. 11.41-11.42) written with :math:`r_{,l} r_{,k} = d_l d_k / r^2` and
+    :math:`\\partial r/\\partial n / r = d \\cdot n / r^2`, so no square root is taken, and
+    with :math:`r_{,1}^2 + r_{,2}^2 = 1` for the second diagonal entries:
+    :math:`U_{11} + U_{22} = c_U [2 (3 - 4\\nu) \\ln(\\ell / r) + 1]` and
+    :math:`T_{11} + T_{22} = 2 (2 - 2\\nu) c_T (\\partial r/\\partial n) / r`, with
+    :math:`c_U = 1/(8\\pi(1-\\nu))`, :math:`c_T = -1/(4\\pi(1-\\nu))` and the length
+    scale :math:`\\ell`.
+    """
+    dx2 = dx * dx
+    d2 = dy * dy
+    d2 += dx2
+    id2 = np.divide(1.0, d2)
+    rxx = dx2
+    rxx *= id2  # r,x^2
+    rxy = dx * dy
+    rxy *= id2  # r,x r,y
     cu = 1.0 / (8.0 * np.pi * (1.0 - nu))
     ct = -1.0 / (4.0 * np.pi * (1.0 - nu))
     if scale is not None:
         cu, ct = cu * scale, ct * scale
-    lg = np.log(d2 / length_scale**2)
+    buf = np.empty((2, 2, 2, *d2.shape))
+    # U: (3 - 4 nu) ln(1/r) delta + r,l r,k, times cu; ln r = ln(r^2) / 2
+    lg = np.log(d2)
+    lg -= 2.0 * np.log(length_scale)
     lg *= -0.5 * (3.0 - 4.0 * nu) * cu
-    rxy = rx * ry
-    np.multiply(rx * rx, cu, out=buf[0, 0, 0])
-    buf[0, 0, 0] += lg
-    np.multiply(ry * ry, cu, out=buf[0, 1, 1])
-    buf[0, 1, 1] += lg
-    np.multiply(rxy, cu, out=buf[0, 0, 1])
-    buf[0, 1, 0] = buf[0, 0, 1]
+    u00, u01, u10, u11 = buf[0, 0, 0], buf[0, 0, 1], buf[0, 1, 0], buf[0, 1, 1]
+    np.multiply(rxx, cu, out=u00)
+    u00 += lg
+    # U_11 + U_00 = 2 lg + cu (r,x^2 + r,y^2 = 1)
+    np.multiply(lg, 2.0, out=u11)
+    u11 += cu
+    u11 -= u00
+    np.multiply(rxy, cu, out=u01)
+    u10[...] = u01
+    # T: ct / r [dr/dn ((1 - 2 nu) delta + 2 r,l r,k) - (1 - 2 nu)(r,l n_k - r,k n_l)]
     a = 1.0 - 2.0 * nu
-    inv *= ct
-    cdr = rx * n[..., 0] + ry * n[..., 1]
-    cdr *= inv
-    np.multiply(cdr, a + 2.0 * rx * rx, out=buf[1, 0, 0])
-    np.multiply(cdr, a + 2.0 * ry * ry, out=buf[1, 1, 1])
-    skew = rx * n[..., 1] - ry * n[..., 0]
-    skew *= inv
+    w = id2
+    w *= ct  # ct / r^2 (id2 is no longer needed)
+    cdr = dx * nx
+    cdr += dy * ny
+    cdr *= w  # ct dr/dn / r
+    skew = dx * ny
+    skew -= dy * nx
+    skew *= w
     skew *= a
-    sym = cdr * rxy
+    t00, t01, t10, t11 = buf[1, 0, 0], buf[1, 0, 1], buf[1, 1, 0], buf[1, 1, 1]
+    np.multiply(rxx, 2.0, out=t00)
+    t00 += a
+    t00 *= cdr
+    # T_00 + T_11 = (2 a + 2) ct dr/dn / r
+    np.multiply(cdr, 2.0 * a + 2.0, out=t11)
+    t11 -= t00
+    sym = cdr
+    sym *= rxy
     sym *= 2.0
-    np.subtract(sym, skew, out=buf[1, 0, 1])
-    np.add(sym, skew, out=buf[1, 1, 0])
-    if components_first:
-        return buf
-    return np.moveaxis(buf, (0, 1, 2), (-3, -2, -1))
+    np.subtract(sym, skew, out=t01)
+    np.add(sym, skew, out=t10)
+    return buf
 
 
 def kelvin_D(r: np.ndarray, nu: float) -> np.ndarray:

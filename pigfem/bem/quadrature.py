@@ -193,10 +193,11 @@ def integrate_dense_far(
     x0 : ndarray, shape (C, 2)
         Source points [m].
     kernel : callable
-        ``kernel(r, n, w)`` with ``r`` and ``n`` of shape (C, M, 2) and the quadrature
-        weight ``w`` of shape (M,) to multiply it by, called once per Gauss point,
-        returning its components first, ``(*K, C, M)`` (as
-        ``kelvin_UT(..., components_first=True, scale=w)``): the sums then run on
+        ``kernel(dx, dy, nx, ny, w)`` with the components ``dx, dy`` (C, M) of field point
+        minus source point, those of the element normal ``nx, ny`` (M,) and the quadrature
+        weight ``w`` (M,) to multiply it by, called once per Gauss point, returning its
+        components first, ``(*K, C, M)`` (as
+        :func:`pigfem.bem.kelvin.kelvin_UT_components`): every operation then runs on
         contiguous arrays (the assembly's hot path).
     kind : {"far", "distant"}
         The Gauss rule of :func:`pair_rule` (``"distant"``: 3 points, for the pairs beyond
@@ -215,11 +216,13 @@ def integrate_dense_far(
     xk = mesh.xi
     n2 = (xq[:, None] - xk[None, :, 0]) / (xk[None, :, 1] - xk[None, :, 0])  # (Q, M)
     wj = wq[:, None] * (0.5 * mesh.lengths)[None, :]
-    normals = np.broadcast_to(mesh.element_normals[None], (len(x0), mesh.n_elements, 2))
+    nx, ny = np.ascontiguousarray(mesh.element_normals.T)
     out = None
     for q in range(xq.size):  # a few Gauss points: each one array expression over all pairs
         x = a + (b - a) * (0.5 * (1.0 + xq[q]))
-        kv = kernel(x[None] - x0[:, None, :], normals, wj[q])  # already times w_j
+        dx = x[None, :, 0] - x0[:, None, 0]
+        dy = x[None, :, 1] - x0[:, None, 1]
+        kv = kernel(dx, dy, nx, ny, wj[q])  # already times w_j
         if out is None:
             out = np.zeros((2, *kv.shape))
         i12, i2 = out

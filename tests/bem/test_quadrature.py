@@ -3,7 +3,7 @@
 import numpy as np
 
 from pigfem.bem.geometry import polygon_mesh
-from pigfem.bem.kelvin import kelvin_UT
+from pigfem.bem.kelvin import kelvin_UT, kelvin_UT_components
 from pigfem.bem.quadrature import integrate_dense_far, integrate_pairs, pair_rule
 
 #: the same Gauss sums in another order: equal to a few round-offs of the largest entry
@@ -18,7 +18,7 @@ def test_dense_far_rule_is_the_pairwise_far_rule():
     mesh = _mesh()
     x0 = mesh.nodes[:5]
     first = integrate_dense_far(
-        mesh, x0, lambda r, n, w: kelvin_UT(r, n, 0.3, 4.0, components_first=True, scale=w)
+        mesh, x0, lambda dx, dy, nx, ny, w: kelvin_UT_components(dx, dy, nx, ny, 0.3, 4.0, w)
     )
     assert first.shape == (2, 2, 2, 2, 5, mesh.n_elements)
     last = np.moveaxis(first, (-2, -1), (0, 1))
