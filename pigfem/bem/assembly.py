@@ -216,8 +216,9 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
     L = mesh.lengths
     mid = 0.5 * (mesh.ends[:, 0] + mesh.ends[:, 1])
     # a pair whose element midpoint lies this far away is distant: the element lies within
-    # L/2 of its midpoint
-    reach2 = ((DISTANT_RATIO + 0.5) * L) ** 2
+    # L/2 of its midpoint (with a margin of round-off, so that a pair exactly at the ratio,
+    # a node in line with a straight side, is classified by its exact distance)
+    reach2 = ((DISTANT_RATIO + 0.5) * (1.0 + 1e-9) * L) ** 2
 
     def assemble_rows(start):
         """The rows of one block: one array expression over (row x element x Gauss point)."""
