@@ -23,7 +23,37 @@ from scipy.sparse import linalg as spla
 
 from pigfem.core.errors import ConvergenceError
 
-__all__ = ["Factorization", "factorize"]
+__all__ = ["Factorization", "factorize", "ldl_refactor"]
+
+
+def ldl_refactor(solver, upper):
+    """The LDL^T of a matrix given by its upper triangle, reusing a solver's analysis.
+
+    Parameters
+    ----------
+    solver : qdldl.Solver or None
+        A solver of a matrix with the same pattern (its AMD ordering and elimination tree
+        are kept, only the numeric factorization is repeated), or None to analyse anew.
+    upper : scipy.sparse.csc_matrix
+        Upper triangle of the symmetric matrix, diagonal included.
+
+    Returns
+    -------
+    qdldl.Solver
+        The solver holding the new factorization.
+
+    Raises
+    ------
+    RuntimeError, ValueError
+        On a zero pivot (QDLDL); ``solver`` is then unusable and must be replaced.
+    """
+    import qdldl
+
+    if solver is None:
+        return qdldl.Solver(upper, upper=True)
+    solver.update(upper, upper=True)
+    return solver
+
 
 #: a matrix is symmetric when ``max |K - K^T| <= SYMMETRY_RTOL max |K|``: the element
 #: matrices are summed in different orders on the two sides of the diagonal, so a
@@ -176,7 +206,7 @@ class Factorization:
     @staticmethod
     def _try_ldl(K, symmetric, entry=None):
         try:
-            import qdldl
+            import qdldl  # noqa: F401
         except ImportError:  # a broken install: the LU still solves everything
             return None
 
@@ -203,10 +233,7 @@ class Factorization:
                 return None
         upper = pat.upper(data)
         try:
-            if entry.solver is None:
-                entry.solver = qdldl.Solver(upper, upper=True)
-            else:
-                entry.solver.update(upper, upper=True)
+            entry.solver = ldl_refactor(entry.solver, upper)
         except (RuntimeError, ValueError):
             # a zero pivot: the solver object is left unusable, rebuild it next time
             entry.solver = None

@@ -192,6 +192,16 @@ def _plotter(window=WINDOW):
     return pl
 
 
+def _oblique_view(pl, azimuth: float, elevation: float, zoom: float) -> None:
+    """Look at the revolved body from the side (x-z plane), turned by ``azimuth`` and
+    raised by ``elevation`` [degrees], fitted and zoomed by ``zoom``."""
+    pl.camera_position = "xz"
+    pl.camera.azimuth = azimuth
+    pl.camera.elevation = elevation
+    pl.reset_camera()
+    pl.camera.zoom(zoom)
+
+
 def _save(pl, out) -> Path:
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -260,11 +270,7 @@ def draw_disk_sector(
     pipe = pipe.clip(normal=(0, -1, 0), origin=(0, 0, 0))
     pl.add_mesh(pipe, color="lightsteelblue", opacity=0.25)
     _title(pl, title)
-    pl.camera_position = "xz"
-    pl.camera.azimuth = 20.0
-    pl.camera.elevation = 25.0
-    pl.reset_camera()
-    pl.camera.zoom(1.5)
+    _oblique_view(pl, azimuth=20.0, elevation=25.0, zoom=1.5)
     return _save(pl, out)
 
 

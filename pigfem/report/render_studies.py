@@ -18,6 +18,7 @@ from pigfem.report.render import (
     TITLE_FONT,
     TITLE_WIDTH,
     WINDOW,
+    _oblique_view,
     _plotter,
     _save,
     _scalar_bar,
@@ -81,11 +82,7 @@ def draw_mode(points, state, mode_rz, mode_t, triangles, n: int, out, title: str
         scalar_bar_args=_scalar_bar("mode u_z [m]"),
     )
     _title(pl, title)
-    pl.camera_position = "xz"
-    pl.camera.azimuth = 30.0
-    pl.camera.elevation = 20.0
-    pl.reset_camera()
-    pl.camera.zoom(1.3)
+    _oblique_view(pl, azimuth=30.0, elevation=20.0, zoom=1.3)
     return _save(pl, out)
 
 

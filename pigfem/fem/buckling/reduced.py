@@ -119,14 +119,11 @@ class ReducedPattern:
         Raises ``RuntimeError`` or ``ValueError`` (QDLDL) on a zero pivot; the solver is then
         rebuilt at the next call.
         """
-        import qdldl
+        from pigfem.fem.linsolve import ldl_refactor
 
         upper = self.upper(data)
         try:
-            if self.solver is None:
-                self.solver = qdldl.Solver(upper, upper=True)
-            else:
-                self.solver.update(upper, upper=True)
+            self.solver = ldl_refactor(self.solver, upper)
         except (RuntimeError, ValueError):
             self.solver = None
             raise
