@@ -211,7 +211,8 @@ def assemble(mesh: BoundaryMesh, nu: float, length_scale: float | None = None) -
     def kernel_first(dx, dy, nx, ny, w):
         return kelvin_UT_components(dx, dy, nx, ny, nu, ls, scale=w)
 
-    block = max(1, _BLOCK_POINTS // (4 * n_el))
+    # rows per block: the dense (distant) rule's points over all elements of a row
+    block = max(1, _BLOCK_POINTS // (pair_rule("distant")[0].size * n_el))
 
     L = mesh.lengths
     mid = 0.5 * (mesh.ends[:, 0] + mesh.ends[:, 1])

@@ -335,7 +335,7 @@ class DiskModel(DiskFEM):
         except ConvergenceError:
             return None, 0, 0, False
         # the rim centre follows the driven point on the branch the sweep is on
-        along = (float(new.x[self.control_dof]) - u_c0) * (r_pipe - self.outermost_radius(x0))
+        along = (float(new.x[self.control_dof]) - u_c0) * (r_pipe - r_ref - float(x0[dof]))
         if along >= 0.0 and self._outermost_dof(new.x)[0] == dof:
             return new, k, it, True
         return (new if along >= 0.0 else None), k, it, False
