@@ -23,7 +23,7 @@ from scipy.sparse import linalg as spla
 
 from pigfem.core.errors import ConvergenceError
 
-__all__ = ["Factorization", "factorize", "ldl_refactor"]
+__all__ = ["Factorization", "SymmetricPattern", "factorize", "ldl_refactor"]
 
 
 def ldl_refactor(solver, upper):
@@ -69,8 +69,22 @@ SOLVE_RTOL = 1e-8
 _CACHE_SIZE = 4
 
 
-class _Pattern:
-    """Index maps of one CSR pattern: its transpose and its upper triangle in CSC order."""
+class SymmetricPattern:
+    """Index maps of one CSR pattern: its transpose and its upper triangle in CSC order.
+
+    Parameters
+    ----------
+    K : scipy.sparse.csr_matrix
+        A matrix with the pattern (sorted indices); only its structure is read.
+
+    Attributes
+    ----------
+    transpose : numpy.ndarray or None
+        Index of the transposed entry of every stored entry (None: the pattern is not
+        structurally symmetric).
+    has_diagonal : bool
+        Every diagonal entry is stored.
+    """
 
     def __init__(self, K: sparse.csr_matrix):
         n = K.shape[0]
@@ -107,6 +121,7 @@ class _Pattern:
         )
 
     def upper(self, data) -> sparse.csc_matrix:
+        """Upper triangle (CSC) of the symmetric matrix with ``data`` on this pattern."""
         return sparse.csc_matrix(
             (data[self.lower], self.upper_indices, self.upper_indptr), shape=self.shape
         )
@@ -115,7 +130,7 @@ class _Pattern:
 class _Symbolic:
     """A pattern and the QDLDL solver whose ordering belongs to it."""
 
-    def __init__(self, pattern: _Pattern):
+    def __init__(self, pattern: SymmetricPattern):
         self.pattern = pattern
         self.solver = None
         # bumped at every numeric factorization: a Factorization holding an older one
@@ -140,7 +155,7 @@ def _lookup(K) -> _Symbolic:
     entry = _cached(K)
     if entry is not None:
         return entry
-    entry = _Symbolic(_Pattern(K))
+    entry = _Symbolic(SymmetricPattern(K))
     _symbolic.insert(0, entry)
     del _symbolic[_CACHE_SIZE:]
     return entry

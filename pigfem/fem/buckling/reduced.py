@@ -15,6 +15,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import sparse
 
+from pigfem.fem.linsolve import SymmetricPattern, ldl_refactor
+
 __all__ = ["ReducedPattern"]
 
 
@@ -75,26 +77,14 @@ class ReducedPattern:
         if self._gather:
             self._entries = self._entries[np.argsort(slot)]
         self._slot, self._w = slot, w
-        r = np.repeat(np.arange(m), np.diff(self.indptr))
-        lower = self.indices <= r
-        self.diagonal = np.flatnonzero(self.indices == r)
-        self.lower = np.flatnonzero(lower)
-        self.upper_indices = self.indices[lower].astype(np.int32)
-        self.upper_indptr = np.concatenate(
-            [[0], np.cumsum(np.bincount(r[lower], minlength=m))]
-        ).astype(np.int32)
+        # the transpose and upper-triangle index maps of the reduced pattern, as the solver's
+        self._pattern = SymmetricPattern(self.matrix(np.zeros(self.nnz)))
         self.solver = None
-        self._transpose = None
 
     @property
     def transpose(self) -> np.ndarray:
         """Index of the transposed entry of every reduced entry (the pattern is symmetric)."""
-        if self._transpose is None:
-            m = self.shape[0]
-            r = np.repeat(np.arange(m, dtype=np.int64), np.diff(self.indptr))
-            keys = r * m + self.indices
-            self._transpose = np.searchsorted(keys, self.indices.astype(np.int64) * m + r)
-        return self._transpose
+        return self._pattern.transpose
 
     def reduce(self, data) -> np.ndarray:
         """Reduced data of a matrix given by its data on the full pattern."""
@@ -109,9 +99,7 @@ class ReducedPattern:
 
     def upper(self, data) -> sparse.csc_matrix:
         """Upper triangle (CSC) of the symmetric reduced matrix of ``data``."""
-        return sparse.csc_matrix(
-            (data[self.lower], self.upper_indices, self.upper_indptr), shape=self.shape
-        )
+        return self._pattern.upper(data)
 
     def factor(self, data):
         """LDL^T of the reduced matrix of ``data`` with the kept ordering: ``(solve, d)``.
@@ -119,8 +107,6 @@ class ReducedPattern:
         Raises ``RuntimeError`` or ``ValueError`` (QDLDL) on a zero pivot; the solver is then
         rebuilt at the next call.
         """
-        from pigfem.fem.linsolve import ldl_refactor
-
         upper = self.upper(data)
         try:
             self.solver = ldl_refactor(self.solver, upper)
