@@ -148,7 +148,8 @@ def solve_beta(r, disk: SealingDisk) -> np.ndarray:
     Raises
     ------
     GeometryError
-        If ``r <= rp`` or ``r >= rs`` (no bent shape reaches the wall).
+        If ``r <= rp`` or ``r >= rs`` (no bent shape reaches the wall), or the disk has a
+        rounded edge (the geometry equation knows the sharp and the chamfered rim only).
     ConvergenceError
         If the safeguarded iteration does not close the bracket (not expected).
 
@@ -165,6 +166,11 @@ def solve_beta(r, disk: SealingDisk) -> np.ndarray:
     >>> [round(b, 4) for b in solve_beta(disk.pipe_radius([1.0, 2.0]), disk).tolist()]
     [0.736, 0.8522]
     """
+    if disk.edge_radius > 0:
+        raise GeometryError(
+            f"the analytical model describes a sharp or chamfered rim; a rounded edge "
+            f"(edge_radius {disk.edge_radius:g} m) needs a finite element model"
+        )
     r = np.atleast_1d(np.asarray(r, dtype=float))
     if np.any(r <= disk.rp) or np.any(r >= disk.rs):
         raise GeometryError("pipe radius must lie between the spacer radius rp and rs")

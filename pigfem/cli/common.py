@@ -234,6 +234,7 @@ def assumed(disk=None, disk_name: str | None = None, **fields) -> dict:
             "t": disk.t,
             "clamping": disk.clamping,
             "chamfer": disk.chamfer,
+            "edge_radius": disk.edge_radius,
         }
     out.update({k: v for k, v in fields.items() if v is not None})
     return out
@@ -246,7 +247,9 @@ def assumed_line(inputs: dict) -> str:
     if d:
         parts.append(
             f"disk {d['name']} (rs {d['rs']:.4g} m, ri {d['ri']:.4g} m, t {d['t']:.4g} m, "
-            f"clamping {d['clamping']:.4g}, chamfer {d['chamfer']:.4g} m)"
+            f"clamping {d['clamping']:.4g}, chamfer {d['chamfer']:.4g} m"
+            + (f", edge radius {d['edge_radius']:.4g} m" if d.get("edge_radius") else "")
+            + ")"
         )
     for k, v in inputs.items():
         if k in ("disk", "E_source"):
@@ -283,6 +286,11 @@ def add_disk_flags(p: argparse.ArgumentParser) -> None:
     g.add_argument("--thickness", type=finite("--thickness"), help="thickness t [m]")
     g.add_argument("--clamping", type=finite("--clamping"), help="clamping rate rp/rs [-]")
     g.add_argument("--chamfer", type=finite("--chamfer"), help="worn-edge chamfer length [m]")
+    g.add_argument(
+        "--edge-radius",
+        type=finite("--edge-radius"),
+        help="radius of the rounded front rim corner [m] (finite element models only)",
+    )
 
 
 def disk_from_args(args):
@@ -301,7 +309,7 @@ def disk_from_args(args):
             f"give --disk NAME or all of --rs --ri --thickness --clamping "
             f"(missing: {', '.join(missing)})"
         )
-    return disk_from(args.disk, chamfer=args.chamfer, **over)
+    return disk_from(args.disk, chamfer=args.chamfer, edge_radius=args.edge_radius, **over)
 
 
 def add_material_flags(p: argparse.ArgumentParser, choices=None) -> None:

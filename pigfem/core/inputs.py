@@ -226,6 +226,7 @@ def disk_from(
     t: float | None = None,
     clamping: float | None = None,
     chamfer: float | None = None,
+    edge_radius: float | None = None,
 ) -> SealingDisk:
     """The sealing disk of a named thesis disk with overrides, or of its four geometry values.
 
@@ -239,6 +240,8 @@ def disk_from(
         Clamping rate ``rp / rs`` [-].
     chamfer : float, optional
         Worn-edge chamfer length [m].
+    edge_radius : float, optional
+        Radius of the rounded front rim corner [m] (finite element models only).
 
     Raises
     ------
@@ -248,6 +251,7 @@ def disk_from(
         For a disk that is no plate: ``t`` not smaller than the free length ``rs - rp``.
     """
     geom = {"rs": rs, "ri": ri, "t": t, "clamping": clamping, "chamfer": chamfer}
+    geom["edge_radius"] = edge_radius
     if disk is not None:
         if not isinstance(disk, str):
             raise InputError(f"disk must be a thesis disk name, got {disk!r}")

@@ -46,6 +46,12 @@ class SealingDisk:
         Clamping rate ``rp / rs`` [-], between ``ri / rs`` and 1 (exclusive).
     chamfer : float, optional
         Worn-edge chamfer length ``c`` parallel to the pipe wall [m], ``0 <= c < t``.
+    edge_radius : float, optional
+        Radius of a rounded front rim corner [m], ``0 <= R_e < t / 2`` and below the free
+        length ``rs - rp``: a circular arc tangent to the rim face and the front face, the
+        worn edge without the chamfer's two sharp corners. The finite element models mesh
+        it; the analytical wall force model describes the sharp or chamfered rim only and
+        refuses it. A disk has a chamfer or a rounded edge, not both.
 
     Notes
     -----
@@ -69,6 +75,7 @@ class SealingDisk:
     t: float
     clamping: float
     chamfer: float = 0.0
+    edge_radius: float = 0.0
 
     def __post_init__(self):
         for f in fields(self):
@@ -85,6 +92,13 @@ class SealingDisk:
             )
         if not 0 <= self.chamfer < self.t:
             raise GeometryError(f"chamfer must lie in [0, t={self.t}), got {self.chamfer} m")
+        if not 0 <= self.edge_radius < min(0.5 * self.t, self.free_length):
+            raise GeometryError(
+                f"edge_radius must lie in [0, min(t / 2, rs - rp) = "
+                f"{min(0.5 * self.t, self.free_length):.4g}) m, got {self.edge_radius} m"
+            )
+        if self.chamfer > 0 and self.edge_radius > 0:
+            raise GeometryError("a disk has a chamfer or a rounded edge (edge_radius), not both")
 
     @property
     def rp(self) -> float:
@@ -261,8 +275,8 @@ def get_disk(name: str, **overrides) -> SealingDisk:
     name : str
         One of :func:`disk_names` (thesis Table 4.1 and the Ch. 3 FEM disks).
     **overrides : float or None
-        :class:`SealingDisk` fields to change: ``rs``, ``ri``, ``t``, ``chamfer`` [m],
-        ``clamping`` [-].
+        :class:`SealingDisk` fields to change: ``rs``, ``ri``, ``t``, ``chamfer``,
+        ``edge_radius`` [m], ``clamping`` [-].
 
     Examples
     --------

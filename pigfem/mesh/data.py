@@ -25,6 +25,10 @@ __all__ = ["MeshInfo", "MeshResult", "assemble", "cache_dir", "load", "min_angle
 ENV = "PIGFEM_MESH_CACHE"
 #: a mesh whose smallest angle is below this [deg] is degenerate (a sliver)
 MIN_ANGLE_DEG = 1.0
+#: stop of the inverse isoparametric map (Newton, L1 norm of the reference-coordinate step
+#: per element): skfem's 1e-12 lies below the round-off of elements under about 0.1 mm at
+#: 0.16 m from the origin (eps |x| / h per point); 1e-9 places facet points to 1e-9 h
+INVERSE_TOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -338,4 +342,23 @@ def _curved(mesh, spec):
         dofs = quad.dofs.get_facet_dofs(mesh.boundaries[group]).flatten()
         v = x[:, dofs] - centre[:, None]
         x[:, dofs] = centre[:, None] + radius * v / np.linalg.norm(v, axis=0)
-    return replace(quad, doflocs=x, _boundaries=mesh._boundaries, _subdomains=mesh._subdomains)
+    curved = replace(quad, doflocs=x, _boundaries=mesh._boundaries, _subdomains=mesh._subdomains)
+    # skfem caches the mesh's mapping under this name; every basis on the mesh takes it
+    curved._cached_mapping = _inverse_class()(curved, curved.elem(), curved.bndelem)
+    return curved
+
+
+_INVERSE = []
+
+
+def _inverse_class():
+    """skfem's isoparametric mapping with the inverse map stopped at :data:`INVERSE_TOL`."""
+    if not _INVERSE:
+        from skfem.mapping import MappingIsoparametric
+
+        class ToleranceMapping(MappingIsoparametric):
+            def invF(self, x, tind=None, newton_max_iters=50, newton_tol=INVERSE_TOL):
+                return super().invF(x, tind, newton_max_iters, newton_tol)
+
+        _INVERSE.append(ToleranceMapping)
+    return _INVERSE[0]

@@ -5,7 +5,8 @@ Three geometries, all in the meridian / plane-strain plane with coordinate 0 = `
 
 - :func:`disk_mesh`: the sealing disk cross-section ``ri <= r <= rs``, ``-t/2 <= z <= t/2``
   with groups ``clamp_front``, ``clamp_back`` (``ri..rp``), ``face_front``, ``face_back``
-  (``rp..rim``), ``rim``, ``bore`` and ``chamfer`` when ``disk.chamfer > 0``;
+  (``rp..rim``), ``rim``, ``bore`` and ``chamfer`` when ``disk.chamfer > 0`` or ``edge``
+  (the rounded front corner) when ``disk.edge_radius > 0``;
 - :func:`half_cylinder_mesh`: the lower half of a cylinder of radius ``R`` touching
   ``z = 0`` at ``r = 0``, flat cut face ``flat`` at ``z = R`` (where the load goes),
   ``contact`` (the refined arc ``|x| <= contact_width``) and ``arc`` (the rest);
@@ -69,6 +70,7 @@ def disk_mesh(
     *,
     element="triangle",
     chamfer_angle=math.pi / 4,
+    order=1,
     cache_dir=None,
     use_cache=True,
 ) -> MeshResult:
@@ -78,7 +80,7 @@ def disk_mesh(
     ----------
     disk : pigfem.core.sealing_disk.SealingDisk
         Geometry: ``rs``, ``ri``, ``t`` [m], ``clamping`` [-] (``rp = clamping rs``),
-        ``chamfer`` [m].
+        ``chamfer``, ``edge_radius`` [m].
     size : float, optional
         Element size away from the rim and spacer edge [m]; default ``t / 4``.
     refine : int, optional
@@ -91,6 +93,10 @@ def disk_mesh(
         (``z = +t/2``) rim corner, ``c cos(beta_w)`` along the rim face and
         ``c sin(beta_w)`` along the front face, so that it is parallel to the wall when the
         rim has rotated by ``beta_w`` (thesis Fig. 3.3).
+    order : {1, 2}
+        2 returns a ``skfem.MeshTri2`` whose mid-edge nodes on the rounded edge lie on its
+        circle (as in :func:`half_cylinder_mesh`): chords would leave a sagitta
+        ``h^2 / (8 R_e)`` in the surface, of the order of a lubricant film.
     cache_dir : path-like, optional
         Cache directory (default ``$PIGFEM_MESH_CACHE`` or the repository's ``meshes/``).
     use_cache : bool
@@ -106,8 +112,13 @@ def disk_mesh(
     projected height:
 
     .. math:: l' = r - r_p - \\tfrac{t}{2} \\sin\\beta + c \\sin\\beta \\cos\\beta
+
+    A rounded edge of radius :math:`R_e` is the quarter circle about
+    :math:`(r_s - R_e, t/2 - R_e)` from the rim face to the front face (group ``edge``,
+    meshed as a circular arc and refined with the rim).
     """
     rs, ri, t, rp, c = (float(v) for v in (disk.rs, disk.ri, disk.t, disk.rp, disk.chamfer))
+    re = float(getattr(disk, "edge_radius", 0.0))
     size = t / 4.0 if size is None else size
     hmin = _check_sizes(size, refine, t, "disk thickness t")
     if not 0 < ri < rp < rs or t <= 0:
@@ -119,20 +130,32 @@ def disk_mesh(
     depth, along = c * math.sin(chamfer_angle), c * math.cos(chamfer_angle)
     if c > 0 and rs - depth <= rp + hmin:
         raise GeometryError(f"chamfer depth {depth:.4g} m reaches the spacer edge rp={rp:.4g} m")
-    _check_count((rs - ri) * t, hmin, size)
+    if not 0 <= re < t / 2 or (re > 0 and c > 0):
+        raise GeometryError(f"edge_radius must lie in [0, t/2) m without a chamfer, got {re}")
+    if re > 0 and rs - re <= rp + hmin:
+        raise GeometryError(f"edge_radius {re:.4g} m reaches the spacer edge rp={rp:.4g} m")
+    # refined: the rim with its cut or arc (at most t long) and the two spacer edges
+    _check_count((rs - ri) * t, hmin, size, fine_length=t, fine_points=2)
     h = t / 2.0
     pts = [(ri, -h), (rp, -h), (rs, -h)]
     if c > 0:
         pts += [(rs, h - along), (rs - depth, h)]
+    elif re > 0:
+        pts += [(rs, h - re), (rs - re, h)]
     else:
         pts += [(rs, h)]
     pts += [(rp, h), (ri, h)]
     n = len(pts)
-    names = ["clamp_back", "face_back", "rim"] + (["chamfer"] if c > 0 else [])
+    edge = "chamfer" if c > 0 else "edge" if re > 0 else None
+    names = ["clamp_back", "face_back", "rim"] + ([edge] if edge else [])
     names += ["face_front", "clamp_front", "bore"]
     curves = [("line", i, (i + 1) % n, nm) for i, nm in enumerate(names)]
-    # the spacer edges (points 1, n-2) and the whole rim (with its chamfer)
-    fine = [("points", [1, n - 2]), ("curves", [2, 3] if c > 0 else [2])]
+    if re > 0:
+        # the arc's centre is a geometry-only point after the loop's points
+        pts.append((rs - re, h - re))
+        curves[3] = ("arc", 3, n, 4, "edge")
+    # the spacer edges (points 1, n-2) and the whole rim (with its chamfer or edge)
+    fine = [("points", [1, n - 2]), ("curves", [2, 3] if edge else [2])]
     params = {
         "rs": rs,
         "ri": ri,
@@ -141,8 +164,12 @@ def disk_mesh(
         "chamfer": c,
         "chamfer_angle": float(chamfer_angle),
     }
+    if re > 0:  # only then: the cache keys of the other disks stay as they were
+        params["edge_radius"] = re
+    if order not in (1, 2) or (order == 2 and element != "triangle"):
+        raise InputError(f"order must be 1, or 2 with triangles, got {order!r} ({element})")
     spec = _spec("disk", params, pts, curves, fine, size, refine, element)
-    return _build(spec, cache_dir, use_cache)
+    return _build(spec, cache_dir, use_cache, order)
 
 
 def half_cylinder_mesh(
@@ -291,11 +318,23 @@ def _check_sizes(size, refine, span, what) -> float:
     return size / 2.0**refine
 
 
-def _check_count(area, hmin, size, fine_extent=None) -> None:
-    # equilateral triangles of side h cover sqrt(3)/4 h^2 each
-    coarse = area / (math.sqrt(3) / 4 * size**2)
-    extent = fine_extent if fine_extent is not None else _GRADING * (size - hmin) + hmin
-    fine = min(area, 4.0 * extent**2) / (math.sqrt(3) / 4 * hmin**2)
+def _check_count(area, hmin, size, fine_extent=None, *, fine_length=0.0, fine_points=0):
+    """Refuse a mesh whose estimated element count exceeds :data:`MAX_ELEMENTS`.
+
+    Equilateral triangles of side ``h`` cover ``a h^2`` with ``a = sqrt(3) / 4``. A fine
+    strip of half-width ``fine_extent`` is counted at the fine size; refined curves (total
+    length ``fine_length``) and points at their graded band: the size grows linearly,
+    ``h(d) = hmin + d / G``, so a curve's band holds ``(1 + G) / (a hmin)`` elements per
+    unit length on each side and a point's ``2 pi G^2 (1 + ln(size / hmin)) / a``.
+    """
+    a = math.sqrt(3) / 4
+    coarse = area / (a * size**2)
+    if fine_extent is not None:
+        fine = min(area, 4.0 * fine_extent**2) / (a * hmin**2)
+    else:
+        band = 2.0 * fine_length * (1.0 + _GRADING) / (a * hmin)
+        band += fine_points * 2 * math.pi * _GRADING**2 * (1.0 + math.log(size / hmin)) / a
+        fine = min(area / (a * hmin**2), band)
     if coarse + fine > MAX_ELEMENTS:
         raise GeometryError(
             f"about {coarse + fine:.3g} elements exceed MAX_ELEMENTS={MAX_ELEMENTS} "

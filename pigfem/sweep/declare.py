@@ -44,7 +44,7 @@ def _outs(text: str) -> dict:
     return {k: t for k, (t, _) in _decl(text).items()}
 
 
-_DISK = _decl("disk:s rs:f ri:f t:f clamping:f chamfer:f")
+_DISK = _decl("disk:s rs:f ri:f t:f clamping:f chamfer:f edge_radius:f")
 _ELASTIC = _decl(f"E:f shore:f nu:f={NU_THESIS}")
 
 
@@ -52,7 +52,7 @@ def _disk(p: Mapping):
     """The disk of a point (:func:`pigfem.core.inputs.disk_from`)."""
     from pigfem.core.inputs import disk_from
 
-    geom = {k: p.get(k) for k in ("rs", "ri", "t", "clamping", "chamfer")}
+    geom = {k: p.get(k) for k in ("rs", "ri", "t", "clamping", "chamfer", "edge_radius")}
     return disk_from(p.get("disk"), **geom)
 
 

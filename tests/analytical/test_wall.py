@@ -138,3 +138,8 @@ def test_small_oversize_artifact():
     beta0 = 6 * (d.t / 2) / d.free_length
     assert w.beta[0] == pytest.approx(beta0, rel=0.1)
     assert w.fwall[0] > 0.5 * w.fwall[1]
+
+
+def test_a_rounded_edge_is_refused():
+    with pytest.raises(GeometryError, match="rounded edge"):
+        wall_force(get_disk("bh-53", edge_radius=0.005), 3.0, E=12.25e6, nu=0.45, mu=0.3)

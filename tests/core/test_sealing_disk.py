@@ -57,6 +57,9 @@ def test_force_conversions():
         {"chamfer": 0.015},
         {"chamfer": -0.001},
         {"ri": 0.0},
+        {"edge_radius": -0.001},
+        {"edge_radius": 0.0075},  # t / 2: the arc would reach the back half
+        {"edge_radius": 0.002, "chamfer": 0.001},  # one worn edge or the other
     ],
 )
 def test_bad_geometry_is_refused(kw):
@@ -75,3 +78,9 @@ def test_bad_values():
         d.pipe_radius(0.0)
     with pytest.raises(GeometryError):
         d.pipe_radius(100.0)
+
+
+def test_edge_radius_is_a_field_like_the_chamfer():
+    d = dk.get_disk("bh-53", edge_radius=0.005)
+    assert (d.edge_radius, d.chamfer) == (0.005, 0.0)
+    assert dk.get_disk("bh-53").edge_radius == 0.0

@@ -149,6 +149,38 @@ def test_half_cylinder_order2_puts_arc_nodes_on_the_circle(cache):
         pm.half_cylinder_mesh(R, size=0.5, order=2, element="quad")
 
 
+def test_rounded_edge_is_a_quarter_circle_with_curved_p2_nodes(cache):
+    d = get_disk("bh-53", edge_radius=0.004)
+    centre = np.array([[d.rs - 0.004], [d.t / 2 - 0.004]])
+    straight = pm.disk_mesh(d, size=0.003, refine=2)
+    m = straight.mesh
+    assert "edge" in m.boundaries and "chamfer" not in m.boundaries
+    x = _facet_xy(m, "edge").reshape(2, -1)
+    assert np.allclose(np.linalg.norm(x - centre, axis=0), 0.004, rtol=0, atol=COORD_ROUND_OFF)
+    # the arc runs from the rim face (r = rs) to the front face (z = t/2)
+    assert x[0].max() == pytest.approx(d.rs, abs=COORD_ROUND_OFF)
+    assert x[1].max() == pytest.approx(d.t / 2, abs=COORD_ROUND_OFF)
+    # a quarter circle of radius 4 mm in chords of about 0.75 mm: short by h^2 / (24 R^2)
+    assert _length(m, "edge") == pytest.approx(math.pi / 2 * 0.004, rel=5e-3)
+    curved = pm.disk_mesh(d, size=0.003, refine=2, order=2)
+    assert curved.info.cache_hit and isinstance(curved.mesh, skfem.MeshTri2)
+    q = curved.mesh
+    mid = q.doflocs[:, q.dofs.get_facet_dofs(q.boundaries["edge"]).flatten()]
+    assert np.allclose(np.linalg.norm(mid - centre, axis=0), 0.004, rtol=0, atol=1e-15)
+    # the rim face stays straight: its mid-edge nodes on r = rs
+    rim = q.doflocs[:, q.dofs.get_facet_dofs(q.boundaries["rim"]).flatten()]
+    assert np.allclose(rim[0], d.rs, rtol=0, atol=COORD_ROUND_OFF)
+
+
+def test_fine_curved_rim_gets_a_facet_basis(cache):
+    # rim elements of 0.04 mm at r = 0.16 m: below skfem's default inverse-map tolerance
+    d = get_disk("bh-53", edge_radius=0.005)
+    q = pm.disk_mesh(d, size=0.005, refine=7, order=2).mesh
+    facets = np.concatenate([q.boundaries["rim"], q.boundaries["edge"]])
+    fb = skfem.FacetBasis(q, skfem.ElementTriP2(), facets=facets, intorder=4)
+    assert np.all(np.isfinite(np.asarray(fb.normals)))
+
+
 @pytest.mark.parametrize("element", ["triangle", "quad"])
 def test_rectangle_structured_with_origin(cache, element):
     res = pm.rectangle_mesh(1.0, 0.2, 0.05, origin=(0.5, -0.1), element=element)

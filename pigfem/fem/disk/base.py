@@ -93,7 +93,9 @@ class DiskFEM:
             raise InputError("disk must be a SealingDisk")
         self.disk, self.material = disk, material
         self.size = float(size) if size is not None else disk.t / 3.0
-        self.mesh_result = disk_mesh(disk, size=self.size, refine=refine)
+        # a rounded edge is meshed curved: its P2 mid-edge nodes on the circle
+        order = 2 if disk.edge_radius > 0 else 1
+        self.mesh_result = disk_mesh(disk, size=self.size, refine=refine, order=order)
         mesh = self.mesh_result.mesh
         if formulation is None:
             mu_s, k = material.shear_modulus, material.bulk_modulus
@@ -116,9 +118,7 @@ class DiskFEM:
         z_rim = mesh.p[Z, rim_nodes]
         z_lo, z_hi = float(z_rim.min()), float(z_rim.max())
         self._rim_span = z_hi - z_lo
-        self._probe = self._scalar.probes(
-            np.array([[rs, rs, rs], [z_lo, 0.5 * (z_lo + z_hi), z_hi]])
-        )
+        self._probe = self._probes(np.array([[rs, rs, rs], [z_lo, 0.5 * (z_lo + z_hi), z_hi]]))
         self._doflocs_r = self._scalar.doflocs[R]
 
     def _targets(self, oversizes_pct):
@@ -191,6 +191,21 @@ class DiskFEM:
 
         return vertex_field(self.problem, von_mises(cauchy_stress(self.problem, x)))
 
+    def _probes(self, pts):
+        """Interpolation matrix of the scalar P2 field at points (2, n) [m].
+
+        skfem finds no elements on a curved ``MeshTri2``; its P2 DOFs are numbered as on
+        the straight mesh of its vertices, and the points probed (the straight rim face, the
+        mid-surface) lie where the two mappings agree, so the straight mesh finds them.
+        """
+        from skfem import Basis, MeshTri, MeshTri2
+
+        mesh = self.problem.mesh
+        if not isinstance(mesh, MeshTri2):
+            return self._scalar.probes(pts)
+        straight = Basis(MeshTri(mesh.p, mesh.t), _scalar_element())
+        return straight.probes(pts)
+
     def vertex_displacement(self, x) -> np.ndarray:
         """Displacement (2, n_vertices) [m] at the mesh vertices."""
         from pigfem.fem.fields import vertex_displacement
@@ -201,7 +216,7 @@ class DiskFEM:
         """Deformed mid-surface (z = 0 in the reference) from rp to rs, shape (2, n) [m]."""
         d = self.disk
         pts = np.vstack([np.linspace(d.rp, d.rs, n), np.zeros(n)])
-        probe = self._scalar.probes(pts)
+        probe = self._probes(pts)
         ur, uz = self.components(x)
         return pts + np.vstack([probe @ ur, probe @ uz])
 

@@ -23,9 +23,9 @@ from pigfem.fem.disk.base import DiskFEM, DiskPoint, DiskSweep
 
 __all__ = ["PipeContact", "PipeContactModel"]
 
-#: the faces that may touch the wall: the rim, its chamfer and the front face (when the
-#: rim rotates far, the front face turns towards the wall)
-CONTACT_GROUPS = ("rim", "chamfer", "face_front")
+#: the faces that may touch the wall: the rim, its chamfer or rounded edge and the front
+#: face (when the rim rotates far, the front face turns towards the wall)
+CONTACT_GROUPS = ("rim", "chamfer", "edge", "face_front")
 
 
 @dataclass(frozen=True)
@@ -46,7 +46,7 @@ class PipeContactModel(DiskFEM):
     Parameters
     ----------
     disk : SealingDisk
-        Geometry (the chamfer is meshed when > 0).
+        Geometry (the chamfer or the rounded edge is meshed when > 0).
     material : pigfem.core.materials object
         Disk material (``Hencky`` or ``MooneyRivlin`` for large rotations).
     load : PipeContact
