@@ -1,72 +1,54 @@
-"""Lubricated FE disk: mesh convergence of mu, h_min and Fwall at one speed.
+"""Lubricated FE disk with a chamfered rim: the rim refinement ladder does not converge.
 
 The Baker Hughes disk (bh-53, Hencky E = 12.25 MPa, nu = 0.45) at 3 % oversize with a 2 mm
 chamfer on its front rim corner (``get_disk("bh-53", chamfer=0.002)``), water
 (eta = 1e-3 Pa s) and the thesis's roughness (sigma 6.7 um, Ks 0.0115, mu_dry 0.9, Table
-5.1), continued from the dry pipe contact to 10 m/s by the coupled FE-film Newton
-(:class:`~pigfem.fem.lubricated.disk.LubricatedDisk`). The rim is refined by halving its
-element size (``size`` 5 mm away from it, ``refine`` 2 to 5: rim elements 1.25, 0.625,
-0.3125, 0.156 mm; the film grid is the rim's P2 nodes, so its spacing halves too). The
-observed order of each quantity is fitted (:func:`pigfem.verify.observed_order`) to the
-successive differences :math:`|f_i - f_{i+1}|` of the four rungs (a Cauchy test, no
-reference needed), and the Richardson extrapolation
-:math:`f_\\infty = f_4 + (f_4 - f_3)/(2^p - 1)` at that order estimates the error of the
-finest rung and of the default mesh (the first rung). The dry start state takes a fixed
-contact penalty (:data:`PENALTY`); the lubricated state does not depend on it.
+5.1), at 10 m/s. The rim is refined by halving its element size (``size`` 5 mm away from
+it, ``refine`` 2 to 6: rim elements 1.25 to 0.078 mm); the first rung starts from the dry
+pipe contact, each finer one from the state of the one before
+(:func:`~pigfem.fem.lubricated.disk.mesh_ladder`). The observed order of each quantity
+is fitted to the successive differences of the rungs and the Richardson extrapolation at
+that order estimates the error of the finest rung and of the default mesh (the first).
 
-Checks: the continuation reaches 10 m/s on every rung with sane output (finite mu,
-positive wall force and film). The observed orders and the errors against the
-extrapolation are reported, not checked: the order expected in the asymptotic range is
-0.5 or more (the contact pressure at a sharp corner of an elastic body pressed on a flat
-is at worst the flat punch's :math:`r^{-1/2}` singularity, Johnson, Contact Mechanics,
-1985, Sec. 2.8, which bounds the error of its integrals at :math:`O(h^{1/2})` on a mesh
-of size ``h``), but the ladder below is not in that range (the Fwall increments grow), so
-neither an order nor an error cap could be asserted honestly.
+Checks: every rung reaches 10 m/s with sane output (finite mu, positive wall force and
+film). The orders and the errors against the extrapolation are reported, not checked:
+the contact pressure at a sharp corner is at worst the flat punch's :math:`r^{-1/2}`
+singularity (Johnson, Contact Mechanics, 1985, Sec. 2.8), which bounds the error of its
+integrals at :math:`O(h^{1/2})` once asymptotic, and this ladder is not.
 
-Findings (full level). The film on the chamfered rim is not mesh-converged on any
-affordable mesh. At 3 % the bh-53 rim has rotated about 35 degrees, less than the 45
-degrees at which the chamfer lies parallel to the wall, so the chamfer is a wedge of
-about 10 degrees whose back edge (the 135-degree corner with the rim face) touches the
-wall: the lubricant is dragged in over the converging chamfer and the load is carried
-within a few film nodes of that corner, by asperities at the corner and by the film
-just ahead of it. Halving the rim mesh three times raises Fwall from 1071 to 1414, 1616
-and 1849 N/m, lowers mu from 0.84 to 0.53, 0.41 and 0.31 and h_min (at the corner) from
-0.35 to 0.23, 0.16 and 0.12 um, and raises the film's share of the wall force from 8 %
-to 42 %, 55 % and 66 %: the film near the corner is resolved better on every rung.
-Observed orders: mu 0.80 and h_min 0.76 (the increments shrink by 0.4-0.9 per halving),
-Fwall 0.28 (its last increment, 232 N/m, exceeds the one before, 202 N/m): Fwall is not
-converging in this range. The extrapolations (Fwall
-2925 N/m, mu 0.17, h_min 0.056 um) leave the finest rung 37 % (Fwall), 79 % (mu) and a
-factor 2 (h_min) off, the default mesh 63 % (Fwall) and a factor 4.9 (mu): mu of the
-chamfered disk from the default mesh is an upper bound, not a value. A fifth rung (rim
-0.078 mm) was not tried: at refine 5 the dry start sweep runs only with the penalty
-found by trial (3e11 Pa/m; the default, 1e11 and 3e12 fail) and takes 40 s.
-At 5 % oversize the chamfer lies nearly parallel and touches over its whole 2 mm land,
-but its two edges carry flat-punch pressure peaks, the rungs refine 2 and 3 differ by
-4 % in Fwall and 7 % in mu at 10 m/s (13 % and 20 % at 1 m/s) and the continuation of
-refine 4 stalls near 3 m/s; a rounded land (an edge radius resolved by the mesh) would be
-needed for a converged lubricated rim. The quick level runs a cheap coarse sub-ladder
+Findings (full level). The film on the chamfered rim is not mesh-converged on any mesh
+tried. At 3 % the bh-53 rim has rotated about 35 degrees, less than the 45 degrees at
+which the chamfer lies parallel to the wall, so the chamfer is a wedge of about 10 degrees
+whose back edge (the 135-degree corner with the rim face) touches the wall: the lubricant
+is dragged in over the converging chamfer and the load is carried within a few film nodes
+of that corner. Halving the rim mesh four times raises Fwall from 1071 to 1414, 1616, 1849
+and 2057 N/m, lowers mu from 0.84 to 0.53, 0.41, 0.31 and 0.24 and h_min (at the corner)
+from 0.35 to 0.10 um, and raises the film's share of the wall force from 8 % to 74 %: the
+increments of Fwall (344, 202, 232, 208 N/m) do not shrink (fitted order 0.20; mu 0.67,
+h_min 1.1), and the extrapolations (Fwall 3474 N/m, mu 0.12) leave even the finest rung
+41 % and a factor 2 off. A sixth rung (rim 0.039 mm) fails in Newton. The same ladder
+with the corner rounded (``fe_ehl_convergence``, 5 mm radius) converges at second order:
+a lubricated rim needs an edge the mesh resolves, and the FE mu of a chamfered rim is a
+mesh-dependent upper bound, not a value. The quick level runs a cheap coarse sub-ladder
 (size 15 mm, refine 1-3, rims coarser than the chamfer) whose numbers are reported only.
 """
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from pigfem.verify import Case, compare
 
-NAME = "fe_ehl_convergence"
+NAME = "fe_ehl_chamfer"
 SOURCE = "rim refinement ladder of the lubricated FE disk (Richardson extrapolation)"
 E, NU, OVERSIZE, CHAMFER, SPEED = 12.25e6, 0.45, 3.0, 0.002, 10.0
 #: rungs (size [m], refine [-]): the rim element size size / 2^refine halves per rung
 LADDERS = {
     "quick": ((0.015, 1), (0.015, 2), (0.015, 3)),
-    "full": ((0.005, 2), (0.005, 3), (0.005, 4), (0.005, 5)),
+    "full": ((0.005, 2), (0.005, 3), (0.005, 4), (0.005, 5), (0.005, 6)),
 }
-#: contact penalty of the dry start state [Pa/m]: the default 100 E*/h fails on the two
-#: finest rungs (1e11 too soft for Uzawa, 3e12 too stiff for refine 5); the lubricated
-#: state does not depend on it (refine 2 and 4 agree to 6 digits with 3e11 and 1e12)
-PENALTY = 3e11
 #: the corner's r^(-1/2) pressure bounds the integrated error at O(h^(1/2)) once the
 #: ladder is asymptotic (reported beside the observed order, with the disk FEM ladder's
 #: slack)
@@ -76,30 +58,24 @@ REPORT_TOL = 0.05
 QUANTITIES = (("fwall", "Fwall [N/m]"), ("mu", "mu [-]"), ("h_min", "h_min [m]"))
 
 
-def _rung(disk, size, refine):
-    from pigfem.core.materials import Hencky
-    from pigfem.fem.lubricated.disk import LubricatedDisk
-    from pigfem.verify import timed
-
-    model = LubricatedDisk(
-        disk, Hencky(E, NU), OVERSIZE, size=size, refine=refine, penalty=PENALTY
-    )
-    _, t_dry = timed(model.dry_state)
-    (r,), t_run = timed(model.run, [SPEED])
-    return model, r, t_dry + t_run
-
-
 def compute(level):
+    from pigfem.core.materials import Hencky
     from pigfem.core.sealing_disk import get_disk
+    from pigfem.fem.lubricated.disk import mesh_ladder
     from pigfem.verify import order_result
 
     disk = get_disk("bh-53", chamfer=CHAMFER)
     full = level == "full"
-    results, rows = [], []
-    for size, refine in LADDERS[level]:
-        model, r, dt = _rung(disk, size, refine)
-        h_rim = size / 2**refine
-        rows.append((h_rim, r, model.dofs, dt))
+    clock = [time.perf_counter()]
+    rows, results = [], []
+
+    def lap(rung):
+        now = time.perf_counter()
+        rows.append((rung.h_rim, rung.result, rung.result.dofs, now - clock[0], rung.model))
+        clock[0] = now
+
+    mesh_ladder(disk, Hencky(E, NU), OVERSIZE, SPEED, LADDERS[level], progress=lap)
+    for h_rim, r, dofs, dt, model in rows:
         results.append(
             compare(
                 NAME,
@@ -109,9 +85,9 @@ def compute(level):
                 1e-9 * SPEED,
                 kind="abs",
                 resolution=h_rim,
-                dofs=model.dofs,
+                dofs=dofs,
                 runtime_s=dt,
-                note=f"{r.iterations} Newton iterations from the dry state; film share "
+                note=f"{r.iterations} Newton iterations; film share "
                 f"{r.fluid_share:.3f}; {model.contact.dofs.shape[1]} film nodes",
             )
         )
@@ -207,7 +183,7 @@ def figures(run, outdir):
         a.invert_xaxis()
         a.legend(fontsize=7)
     fig.tight_layout()
-    path = outdir / "fe_ehl_convergence.png"
+    path = outdir / "fe_ehl_chamfer.png"
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return [path]
@@ -215,7 +191,7 @@ def figures(run, outdir):
 
 CASE = Case(
     name=NAME,
-    title="Lubricated FE disk: mesh convergence of mu, h_min and Fwall (chamfered rim, 10 m/s)",
+    title="Lubricated FE disk with a 2 mm chamfer: the rim ladder does not converge (10 m/s)",
     source=SOURCE,
     description=__doc__.strip(),
     tolerance_reason=(
@@ -226,7 +202,7 @@ CASE = Case(
     compute=compute,
     ladders={
         "quick": "size 15 mm, refine 1-3 (rim 7.5 to 1.9 mm), reported only",
-        "full": "size 5 mm, refine 2-5 (rim 1.25, 0.625, 0.3125, 0.156 mm)",
+        "full": "size 5 mm, refine 2-6 (rim 1.25 to 0.078 mm)",
     },
     figures=figures,
 )

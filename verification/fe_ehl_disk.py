@@ -23,7 +23,7 @@ chamfer=c)``, a worn land parallel to the wall) lets the film in: with a 2 mm ch
 the coarse mesh the film carries several percent of the wall force at 10 m/s and mu falls
 below mu_dry, the way towards the Winkler footprint; these chamfered-rim numbers are not
 mesh-converged (they move by a factor of 2 or more as the rim is refined,
-``fe_ehl_convergence``).
+``fe_ehl_chamfer``; a rounded rim converges, ``fe_ehl_convergence``).
 """
 
 from __future__ import annotations

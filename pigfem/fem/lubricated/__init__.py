@@ -27,5 +27,7 @@ __all__, __getattr__, __dir__ = lazy_exports(
         "ehl_line_film": "cylinder",
         "DiskEHL": "disk",
         "LubricatedDisk": "disk",
+        "LadderRung": "disk",
+        "mesh_ladder": "disk",
     },
 )

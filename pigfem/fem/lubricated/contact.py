@@ -34,6 +34,9 @@ __all__ = ["TRACTIONS", "FilmState", "LubricatedContact"]
 #: the body-side shear, or (lubrication approximation, node to wall like the dry contact)
 #: the pressure along the wall normal on the current nodal area with the wall-side shear
 TRACTIONS = ("surface", "wall")
+#: largest value of an off-facet shape function on a facet: zero up to the round-off of
+#: the inverse map that places the facet points in a curved (MeshTri2) element
+_OFF_FACET_TOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -174,7 +177,7 @@ class LubricatedContact:
         self._Nr = V[self._rloc, 0].copy()  # (nr, nf, nq)
         node = where[self.ff.dofs[self._rloc]]  # (nr, nf)
         off = node < 0
-        if np.abs(self._Nr[off]).max(initial=0.0) > 1e-12:
+        if np.abs(self._Nr[off]).max(initial=0.0) > _OFF_FACET_TOL:
             raise InputError("internal: a facet function off the contact nodes is nonzero")
         self._Nr[off] = 0.0
         self._node = np.where(off, 0, node)

@@ -21,7 +21,7 @@ from pigfem.core.errors import GeometryError, InputError
 from pigfem.core.sealing_disk import SealingDisk
 from pigfem.fem.disk.base import DiskFEM
 
-__all__ = ["DiskEHL", "LubricatedDisk"]
+__all__ = ["DiskEHL", "LadderRung", "LubricatedDisk", "mesh_ladder"]
 
 #: the continuation starts nearly dry: the film carries a negligible share at this speed
 START_SPEED = 1e-4
@@ -92,7 +92,7 @@ class LubricatedDisk(DiskFEM):
     Parameters
     ----------
     disk : SealingDisk
-        Geometry (the chamfer is meshed when > 0).
+        Geometry (the chamfer or the rounded edge is meshed when > 0).
     material : pigfem.core.materials object
         Disk material.
     oversize_pct : float
@@ -157,8 +157,9 @@ class LubricatedDisk(DiskFEM):
         )
         mesh = self.mesh_result.mesh
         facets = [mesh.boundaries["rim"]]
-        if "chamfer" in mesh.boundaries:
-            facets.append(mesh.boundaries["chamfer"])
+        for name in ("chamfer", "edge"):
+            if name in mesh.boundaries:
+                facets.append(mesh.boundaries[name])
         front = mesh.boundaries["face_front"]
         mid = mesh.p[:, mesh.facets[:, front]].mean(axis=1)
         facets.append(front[mid[0] >= disk.rs - FRONT_BAND * disk.t])
@@ -172,6 +173,8 @@ class LubricatedDisk(DiskFEM):
         self.dry = None
         self.q = None
         self.q_speed = None
+        # Newton iterations and seconds of a start not yet reported by run()
+        self._pending = (0, 0.0)
         self.mu_dry = float(mu_dry)
 
     def dry_state(self):
@@ -199,6 +202,53 @@ class LubricatedDisk(DiskFEM):
             self.dry = (point, x, length, sw.runtime_s)
         return self.dry
 
+    def start_from(self, coarse: LubricatedDisk) -> int:
+        """Start from the last converged state of the same disk on another mesh.
+
+        Mesh sequencing: the state of ``coarse`` is interpolated onto this mesh
+        (:func:`~pigfem.fem.fields.transfer`) and Newton solves it at ``coarse``'s speed;
+        :meth:`run` continues from there. A fine rim, on which the dry contact's first
+        steps stall, starts this way from a coarser one.
+
+        Parameters
+        ----------
+        coarse : LubricatedDisk
+            The same disk, material, oversize and lubricant on another mesh, solved.
+
+        Returns
+        -------
+        int
+            Newton iterations of the start (also counted in the first result of
+            :meth:`run`).
+
+        Raises
+        ------
+        InputError
+            When ``coarse`` is another problem or has no converged state.
+        ConvergenceError
+            When Newton fails from the interpolated state.
+        """
+        from pigfem.fem.fields import transfer
+        from pigfem.fem.lubricated.solver import solve_at_speed
+
+        if not isinstance(coarse, LubricatedDisk) or coarse.q is None:
+            raise InputError("start_from needs a solved LubricatedDisk (call run() on it)")
+        mine = (self.disk, self.material, self.oversize_pct, self.mu_dry)
+        if (coarse.disk, coarse.material, coarse.oversize_pct, coarse.mu_dry) != mine or any(
+            getattr(coarse.lubricant, k) != getattr(self.lubricant, k)
+            for k in ("eta", "sigma", "Ks", "p_start", "p_end", "p_cav")
+        ):
+            raise InputError("start_from needs the same disk, material, oversize and lubricant")
+        t0 = time.perf_counter()
+        x = transfer(coarse.problem, coarse.state(), self.problem)
+        self.contact.set_window(x)
+        self.q, its = solve_at_speed(
+            self.problem, self.contact, coarse.q_speed, self.problem.reduce(x)
+        )
+        self.q_speed = coarse.q_speed
+        self._pending = (its, time.perf_counter() - t0)
+        return its
+
     def run(self, speeds, *, progress=None) -> list[DiskEHL]:
         """Solve at increasing pig speeds [m/s] by continuation from the dry state.
 
@@ -215,8 +265,10 @@ class LubricatedDisk(DiskFEM):
         if np.any(np.diff(u) <= 0):
             raise InputError("speeds must increase")
         t0 = time.perf_counter()
-        its0 = 0
+        its0, t_pending = self._pending
+        self._pending = (0, 0.0)
         if self.q is None or self.q_speed > u[0]:
+            its0, t_pending = 0, 0.0
             _, x_dry, _, _ = self.dry_state()
             t0 = time.perf_counter()
             self.contact.set_window(x_dry)
@@ -244,7 +296,7 @@ class LubricatedDisk(DiskFEM):
             q, its, dt = out[speed]
             if i == 0:
                 its += its0
-                dt += mark[0] - t0 - sum(v[2] for v in out.values())
+                dt += mark[0] - t0 - sum(v[2] for v in out.values()) + t_pending
             results.append(self._result(speed, q, its, max(dt, 0.0)))
         return results
 
@@ -279,3 +331,82 @@ class LubricatedDisk(DiskFEM):
         if self.q is None:
             raise InputError("state() needs a solved speed: call run() first")
         return self.problem.expand(self.q, 1.0)
+
+
+@dataclass(frozen=True)
+class LadderRung:
+    """One mesh of :func:`mesh_ladder`: ``size``, ``refine``, rim element ``h_rim`` [m],
+    the converged ``result`` and the ``model`` (its state for the next rung, profiles)."""
+
+    size: float
+    refine: int
+    h_rim: float
+    result: DiskEHL
+    model: LubricatedDisk = field(repr=False)
+
+
+def mesh_ladder(disk, material, oversize_pct, speed, meshes, *, progress=None, **options):
+    """The lubricated disk at one speed on a sequence of meshes, each started from the last.
+
+    The first mesh starts from the dry pipe contact and continues in speed
+    (:meth:`LubricatedDisk.run`); every further mesh starts from the converged state of
+    the one before (:meth:`LubricatedDisk.start_from`) at ``speed``: a few Newton
+    iterations instead of a dry contact on a fine rim, whose first steps stall.
+
+    Parameters
+    ----------
+    disk, material, oversize_pct
+        As in :class:`LubricatedDisk`.
+    speed : float
+        Pig speed [m/s].
+    meshes : sequence of (float, int)
+        ``(size [m], refine [-])`` per rung; the rim elements are ``size / 2**refine``.
+    progress : callable, optional
+        ``progress(rung)`` after each converged rung.
+    **options
+        Further :class:`LubricatedDisk` arguments (``eta``, ``penalty``, ...).
+
+    Returns
+    -------
+    list of LadderRung
+
+    Raises
+    ------
+    ConvergenceError
+        Naming the rung that failed; the rungs before it are in ``exc.rungs``.
+
+    Examples
+    --------
+    Two coarse rungs of the Baker Hughes disk with a 5 mm rounded edge at 1 m/s
+    (a few seconds):
+
+    >>> from pigfem.core import Hencky, get_disk
+    >>> from pigfem.fem.lubricated.disk import mesh_ladder
+    >>> disk = get_disk("bh-53", edge_radius=0.005)
+    >>> rungs = mesh_ladder(disk, Hencky(12.25e6, 0.45), 3.0, 1.0, [(0.0075, 1), (0.0075, 2)])
+    >>> [r.h_rim * 1e3 for r in rungs], rungs[1].result.iterations < rungs[0].result.iterations
+    ([3.75, 1.875], True)
+    """
+    from pigfem.core.errors import ConvergenceError
+
+    rungs, prev = [], None
+    for size, refine in meshes:
+        model = LubricatedDisk(disk, material, oversize_pct, size=size, refine=refine, **options)
+        try:
+            if prev is not None:
+                model.start_from(prev)
+            (result,) = model.run([speed])
+        except ConvergenceError as exc:
+            err = ConvergenceError(
+                f"mesh ladder: the rung size {size:g} m, refine {refine} failed ({exc.reason})",
+                last_converged=exc.last_converged,
+                history=exc.history,
+            )
+            err.rungs = tuple(rungs)
+            raise err from exc
+        rung = LadderRung(float(size), int(refine), float(size) / 2**refine, result, model)
+        rungs.append(rung)
+        if progress is not None:
+            progress(rung)
+        prev = model
+    return rungs

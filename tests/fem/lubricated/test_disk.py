@@ -30,3 +30,26 @@ def test_bad_inputs(disk_model):
         LubricatedDisk(get_disk("bh-53"), Hencky(12.25e6, 0.45), -1.0)
     with pytest.raises(InputError):
         disk_model.run([1.0, 0.1])
+
+
+#: two Newton solves of one state from different starts agree to their tolerance
+SAME_STATE = 1e-6
+
+
+def test_mesh_sequencing_reaches_the_state_of_a_dry_start():
+    from pigfem.fem.lubricated.disk import mesh_ladder
+
+    disk, mat = get_disk("bh-53", edge_radius=0.005), Hencky(12.25e6, 0.45)
+    coarse, fine = mesh_ladder(disk, mat, 3.0, 1.0, [(0.0075, 1), (0.0075, 2)])
+    (direct,) = LubricatedDisk(disk, mat, 3.0, size=0.0075, refine=2).run([1.0])
+    for key in ("fwall", "mu", "h_min"):
+        got, want = getattr(fine.result, key), getattr(direct, key)
+        assert got == pytest.approx(want, rel=SAME_STATE, abs=0)
+    # the start's Newton iterations are counted, and fewer than from the dry contact
+    assert 0 < fine.result.iterations < direct.iterations
+    assert fine.h_rim == pytest.approx(0.0075 / 4, rel=0, abs=1e-15)
+    other = LubricatedDisk(disk, mat, 4.0, size=0.0075, refine=2)
+    with pytest.raises(InputError, match="same disk"):
+        other.start_from(coarse.model)
+    with pytest.raises(InputError, match="solved"):
+        other.start_from(LubricatedDisk(disk, mat, 4.0, size=0.0075, refine=1))
