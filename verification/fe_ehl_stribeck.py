@@ -56,15 +56,15 @@ refinement more (0.625 mm elements) lowers mu at 10 m/s from 0.842 to 0.531 (fil
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
 from pigfem.verify import Case, compare
 
+from ._stribeck import NU, E, at, checks, listed, profile, side_by_side, winkler
+from ._stribeck import series as curve_series
+
 NAME = "fe_ehl_stribeck"
 SOURCE = "pigfem dry PipeContactModel (same disk); thesis Ch. 5 (Winkler-EHL, Fig. 5.7)"
-E, NU = 12.25e6, 0.45
 #: the worn-edge chamfer of the lubricated rims [m]: a land the film can be dragged onto
 CHAMFER = 0.002
 #: (disk, oversize [%], chamfer [m]) of each FE curve; the first is the reference curve
@@ -84,30 +84,10 @@ SPEEDS = {
 }
 #: element size [m] (None: the model's default t/3)
 SIZE = {"quick": 0.0075, "full": None}
-#: dry limit of the wall force: the asperity law stands in for the penalty (an approach of
-#: a few sigma moves Fwall by about 0.3 %)
-DRY_TOL = 0.01
-#: dry limit of mu at 1e-3 m/s: the film carries below 1e-4 of the wall force there
-MU_DRY_TOL = 1e-3
-#: a fall of the film share smaller than this is the Newton's tolerance, not physics [-]
-SHARE_TOL = 1e-6
-#: a rise of mu smaller than this is the Newton's tolerance, not physics [-]
-MU_RISE_TOL = 1e-5
-#: the mixed regime: the film carries at least this share of the wall force by MIXED_TOP
-MIXED_SHARE = 0.01
-#: top of the checked falling branch [m/s]: twice the fastest pig (1-5 m/s, thesis Ch. 2);
-#: above it the Couette shear eta U / h may turn the curve up (the Stribeck minimum)
-MIXED_TOP = 10.0
-#: the Winkler Newton stalls below about 0.1 m/s on a 2 mm land (poor lubrication)
-WINKLER_MIN_SPEED = 0.1
-#: nodes of the Winkler footprint mesh (its graded mesh; the solve takes 0.05 s a speed)
-WINKLER_NODES = 400
 #: speeds of the side-by-side FE/Winkler rows [m/s]
 SIDE_BY_SIDE = (0.1, 1.0, 10.0)
 #: speeds of the film and pressure profiles (second figure) [m/s]
 PROFILES = (0.01, 1.0, 100.0)
-#: the film plotted where it is thinner than this [m] (the front face gap is millimetres)
-PROFILE_H = 60e-6
 
 
 def _label(disk, oversize, chamfer) -> str:
@@ -130,192 +110,12 @@ def _fe_curve(disk_name, oversize, chamfer, speeds, size, refine=2):
 
 
 def _winkler(disk_name, oversize, chamfer, fwall, speeds):
-    """Winkler-EHL Stribeck of the same disk: the wall force model's arc angle, the FE dry
-    wall force, the chamfer as the land (at least the 1 mm of the thesis's code)."""
-    from pigfem.analytical import wall_force
-    from pigfem.core.errors import PigfemError
+    """Winkler-EHL of the same disk, the chamfer as the land (at least the 1 mm of the
+    thesis's code)."""
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.lubrication import EHLParams, geometry_of, solve_ehl, stribeck
 
     disk = get_disk(disk_name, chamfer=chamfer)
-    wf = wall_force(disk, oversize, E=E, nu=NU, mu=0.9)
-    land = max(chamfer, 0.001)
-    params = EHLParams(fwall=fwall, beta=float(wf.beta), chamfer=land, E=E, nu=NU)
-    geo = geometry_of(params)
-    t0 = time.perf_counter()
-    fast = [u for u in speeds if u >= WINKLER_MIN_SPEED * (1 - 1e-9)]
-    out = {"footprint": float(geo.a_plus - geo.a_minus), "land": land, "failed": []}
-    try:
-        curve = stribeck(params, fast, n_nodes=WINKLER_NODES)
-        x, mu, asp = curve.speed.tolist(), curve.mu.tolist(), curve.mu_asperity.tolist()
-    except PigfemError:
-        # one speed at a time, each from the solver's own starts: keep what converges
-        x, mu, asp = [], [], []
-        for u in fast:
-            try:
-                s = solve_ehl(params, u, n_nodes=WINKLER_NODES)
-            except PigfemError as exc:
-                out["failed"].append(f"{u:g} m/s: {exc}")
-                continue
-            x.append(u)
-            mu.append(float(s.mu))
-            asp.append(float(s.friction_asperity / params.fwall))
-    # the film's share as the FE disk's: what the asperities do not carry of Fwall
-    share = [1.0 - a / params.mu_dry for a in asp]
-    out.update(x=x, y=mu, share=share, runtime_s=time.perf_counter() - t0)
-    return out
-
-
-def _at(xs, ys, u):
-    """ys at the speed u of xs (None when u is not among them)."""
-    for x, y in zip(xs, ys, strict=True):
-        if abs(x - u) <= 1e-9 * u:
-            return y
-    return None
-
-
-def _listed(u, speeds) -> bool:
-    """Whether the speed u [m/s] is one of speeds (to round-off)."""
-    return any(abs(u - v) <= 1e-9 * v for v in speeds)
-
-
-def _checks(label, model, rs, dry, runtime, resolution):
-    """The checks of one FE curve (see the module docstring)."""
-    kw = dict(dofs=model.dofs, runtime_s=runtime, resolution=resolution)
-    slow = rs[0]
-    mu = np.array([r.mu for r in rs])
-    share = np.array([r.fluid_share for r in rs])
-    u = np.array([r.speed for r in rs])
-    out = [
-        compare(
-            NAME,
-            f"{label}: Fwall at {slow.speed:g} m/s vs dry contact [N/m]",
-            slow.fwall,
-            dry.fwall,
-            DRY_TOL,
-            source=SOURCE,
-            **kw,
-        ),
-        compare(
-            NAME,
-            f"{label}: mu at {slow.speed:g} m/s vs mu_dry [-]",
-            slow.mu,
-            model.mu_dry,
-            MU_DRY_TOL,
-            kind="abs",
-            source="asperity friction mu_dry p_asp (the boundary end of the Stribeck curve)",
-            note=f"film share {slow.fluid_share:.2g} at {slow.speed:g} m/s",
-            **kw,
-        ),
-        compare(
-            NAME,
-            f"{label}: largest fall of the film share of Fwall between speeds [-]",
-            max(float(np.max(share[:-1] - share[1:])), 0.0),
-            0.0,
-            SHARE_TOL,
-            kind="abs",
-            source="Reynolds: the wedge film's load grows with the entrainment speed",
-            note=f"film share {share[0]:.2g} at {u[0]:g} m/s to {share[-1]:.3g} at {u[-1]:g} m/s",
-            **kw,
-        ),
-    ]
-    fluid = mu - model.mu_dry * (1.0 - share)
-    out.append(
-        compare(
-            NAME,
-            f"{label}: smallest fluid friction mu - mu_dry (1 - film share) [-]",
-            min(float(np.min(fluid)), 0.0),
-            0.0,
-            SHARE_TOL,
-            kind="abs",
-            source="Couette shear eta U / h opposes the sliding",
-            note=f"fluid friction {fluid[0]:.2g} at {u[0]:g} m/s to {fluid[-1]:.3g} at "
-            f"{u[-1]:g} m/s",
-            **kw,
-        )
-    )
-    low = u <= MIXED_TOP * (1 + 1e-9)
-    top_share = float(share[low][-1])
-    rise = max(float(np.max(np.diff(mu[low]))), 0.0)
-    if top_share >= MIXED_SHARE:
-        out.append(
-            compare(
-                NAME,
-                f"{label}: largest rise of mu up to {MIXED_TOP:g} m/s (mixed regime) [-]",
-                rise,
-                0.0,
-                MU_RISE_TOL,
-                kind="abs",
-                source="Stribeck: the film takes load off the asperities (thesis Fig. 5.7)",
-                note=f"mu {mu[0]:.4f} to {mu[low][-1]:.4f}; film share {top_share:.3g} at "
-                f"{MIXED_TOP:g} m/s",
-                **kw,
-            )
-        )
-    else:
-        out.append(
-            compare(
-                NAME,
-                f"{label}: rise of mu from {u[0]:g} to {u[-1]:g} m/s (boundary lubrication) [-]",
-                float(mu[-1] - mu[0]),
-                0.0,
-                MU_DRY_TOL,
-                kind="abs",
-                informational=True,
-                note=f"film share {top_share:.2g} at {MIXED_TOP:g} m/s (below "
-                f"{MIXED_SHARE:g}): no mixed regime, the viscous shear adds to mu_dry",
-                **kw,
-            )
-        )
-    return out
-
-
-def _side_by_side(label, rs, win):
-    out = []
-    for u in SIDE_BY_SIDE:
-        fe = _at([r.speed for r in rs], [r.mu for r in rs], u)
-        wk = _at(win["x"], win["y"], u)
-        if fe is None or wk is None:
-            continue
-        out.append(
-            compare(
-                NAME,
-                f"{label}: mu at {u:g} m/s, FE disk vs Winkler-EHL [-]",
-                fe,
-                wk,
-                0.1,
-                informational=True,
-                source="thesis Ch. 5 Winkler-EHL, analytical footprint, FE dry Fwall",
-                note=f"Winkler footprint {win['footprint'] * 1e3:.2f} mm on a "
-                f"{win['land'] * 1e3:g} mm land: a flat land, not the FE rim's shape",
-                runtime_s=win["runtime_s"],
-                dofs=WINKLER_NODES,
-            )
-        )
-    return out
-
-
-def _series(rs, model, dry, dry_length, win, runtime):
-    return {
-        "x": [r.speed for r in rs],
-        "y": [r.mu for r in rs],
-        "fluid_share": [r.fluid_share for r in rs],
-        "fwall": [r.fwall for r in rs],
-        "h_min": [r.h_min for r in rs],
-        "contact_length": [r.contact_length for r in rs],
-        "iterations": [r.iterations for r in rs],
-        "runtime_s": runtime,
-        "dofs": model.dofs,
-        "fwall_dry": dry.fwall,
-        "contact_length_dry": dry_length,
-        "winkler": win,
-    }
-
-
-def _profile(r):
-    on = np.flatnonzero(r.h < PROFILE_H)
-    sl = slice(max(on.min() - 1, 0), min(on.max() + 2, r.z.size)) if on.size else slice(None)
-    return {"x": r.z[sl].tolist(), "h": r.h[sl].tolist(), "p": r.p[sl].tolist()}
+    return winkler(disk, oversize, fwall, speeds, max(chamfer, 0.001))
 
 
 def _mesh_ladder(speeds, base):
@@ -336,14 +136,14 @@ def _mesh_ladder(speeds, base):
     out, series = [], {}
     f_model, f_rs, f_dt, f_res = runs[-1]
     for u in (1.0, 10.0):
-        ref = _at([r.speed for r in f_rs], [r.mu for r in f_rs], u)
+        ref = at([r.speed for r in f_rs], [r.mu for r in f_rs], u)
         for model, rs, dt, res in runs[:-1]:
             out.append(
                 compare(
                     NAME,
                     f"mesh ladder {_label(disk, oversize, chamfer)}, rim element "
                     f"{res * 1e3:.3g} mm: mu at {u:g} m/s vs rim element {f_res * 1e3:.3g} mm [-]",
-                    _at([r.speed for r in rs], [r.mu for r in rs], u),
+                    at([r.speed for r in rs], [r.mu for r in rs], u),
                     ref,
                     0.02,
                     resolution=res,
@@ -363,7 +163,7 @@ def _mesh_ladder(speeds, base):
             "dofs": model.dofs,
             "runtime_s": dt,
         }
-    profiles = {f"{r.speed:g}": _profile(r) for r in f_rs if _listed(r.speed, PROFILES)}
+    profiles = {f"{r.speed:g}": profile(r) for r in f_rs if listed(r.speed, PROFILES)}
     return out, series, profiles
 
 
@@ -375,12 +175,12 @@ def compute(level):
         model, rs, dry, dry_length, dt = _fe_curve(disk, oversize, chamfer, speeds, SIZE[level])
         # the rim elements: the element size halved by the model's two rim refinements
         resolution = model.size / 4
-        results += _checks(label, model, rs, dry, dt, resolution)
+        results += checks(NAME, label, model, rs, dry, dt, resolution, SOURCE)
         win = _winkler(disk, oversize, chamfer, dry.fwall, speeds)
-        results += _side_by_side(label, rs, win)
-        curves[label] = _series(rs, model, dry, dry_length, win, dt)
+        results += side_by_side(NAME, label, rs, win)
+        curves[label] = curve_series(rs, model, dry, dry_length, win, dt)
         if k == 0:
-            profiles = {f"{r.speed:g}": _profile(r) for r in rs if _listed(r.speed, PROFILES)}
+            profiles = {f"{r.speed:g}": profile(r) for r in rs if listed(r.speed, PROFILES)}
             base = (model, rs, dt)
     series = {"curves": curves, "profiles": profiles}
     if level == "full":

@@ -345,31 +345,44 @@ def render_scene(name: str, out, cache_dir: Path | None = CACHE, **params) -> Pa
 
 # ---------------------------------------------------------------- lubricated disk
 def _fe_ehl_pressure_data(
-    disk="bh-53", oversize_pct=3.0, material=DEFAULT_MATERIAL, speed=10.0, chamfer=0.002
+    disk="bh-53",
+    oversize_pct=3.0,
+    material=DEFAULT_MATERIAL,
+    speed=10.0,
+    chamfer=0.0,
+    edge_radius=0.005,
+    refine=4,
 ):
-    """The lubricated FE disk at one pig speed [m/s]: the dry pipe contact, then one
-    continuation to ``speed``; the deformed section and the film along the wall."""
+    """The lubricated FE disk at one pig speed [m/s]: the dry pipe contact on the default
+    mesh, one continuation to ``speed``, then mesh sequencing to the rim refinement
+    ``refine`` (4: rim elements of t/48, where the 5 mm rounded rim's mu is within 5 %
+    of its mesh limit); the deformed section and the film along the wall."""
     from pigfem.core.inputs import material_from
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.fem.lubricated.disk import LubricatedDisk
+    from pigfem.fem.lubricated.disk import mesh_ladder
 
-    model = LubricatedDisk(get_disk(disk, chamfer=chamfer), material_from(material), oversize_pct)
-    r = model.run([float(speed)])[-1]
+    geometry = get_disk(disk, chamfer=chamfer, edge_radius=edge_radius)
+    meshes = [(geometry.t / 3.0, k) for k in range(min(2, refine), refine + 1)]
+    rung = mesh_ladder(geometry, material_from(material), oversize_pct, float(speed), meshes)[-1]
+    model, r = rung.model, rung.result
     x = model.state()
     c = model.contact
     o = c.order
     film = c.X[:, o] + x[c.dofs][:, o]
     mesh = model.problem.mesh
+    # the vertices (a curved MeshTri2 lists its mid-edge nodes after them in p)
+    verts = mesh.p[:, : mesh.nvertices]
     # the film pressure at the mesh vertices on the film path (P2 edge nodes left out)
-    pv = np.zeros(mesh.p.shape[1])
+    pv = np.zeros(verts.shape[1])
     ref = c.X[:, o]
     for j in range(ref.shape[1]):
-        d = np.hypot(mesh.p[0] - ref[0, j], mesh.p[1] - ref[1, j])
+        d = np.hypot(verts[0] - ref[0, j], verts[1] - ref[1, j])
         k = int(np.argmin(d))
         if d[k] <= 1e-9 * model.disk.rs:
             pv[k] = r.p[j]
+    rim = f"rounded {edge_radius * 1e3:g} mm" if edge_radius else f"chamfer {chamfer * 1e3:g} mm"
     return {
-        "points": mesh.p,
+        "points": verts,
         "triangles": mesh.t,
         "displacement": model.vertex_displacement(x),
         "vertex_pressure": pv,
@@ -382,8 +395,7 @@ def _fe_ehl_pressure_data(
         "fluid_share": np.array(r.fluid_share),
         "h_min": np.array(r.h_min),
         "label": np.array(
-            f"{disk}, {oversize_pct:g} % oversize, chamfer {chamfer * 1e3:g} mm, {material}, "
-            f"U = {speed:g} m/s"
+            f"{disk}, {oversize_pct:g} % oversize, {rim}, {material}, U = {speed:g} m/s"
         ),
     }
 
