@@ -37,8 +37,9 @@ to 0.85 at 1 %, 0.38 at 6 %, 0.26-0.32 for bh-76) and the FE curves fall through
 1 % the Winkler mu lies above the FE one at every speed, at 3 %, 6 % and for bh-76 below
 it at 0.1-1 m/s and above it from a few m/s on. The two share the film physics and
 differ in the contact surface: a flat land on independent springs against the curved,
-elastically flattened edge of a continuum. The chamfered rim of ``fe_ehl_stribeck`` stays near mu_dry on the
-default mesh only because that mesh cannot resolve its film (``fe_ehl_chamfer``).
+elastically flattened edge of a continuum. The chamfered rim of ``fe_ehl_stribeck`` stays
+near mu_dry on the default mesh only because that mesh cannot resolve its film
+(``fe_ehl_chamfer``).
 """
 
 from __future__ import annotations
