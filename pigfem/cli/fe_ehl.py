@@ -47,8 +47,12 @@ FE_STRIBECK_FLAGS = (
     ("clamping", "--clamping"),
     ("material", "--material"),
     ("size", "--size"),
+    ("rim_refine", "--rim-refine"),
+    ("edge_radius", "--edge-radius"),
     ("no_progress", "--no-progress"),
 )
+#: rim refinement of the dry start (the lubricated disk's default mesh)
+START_REFINE = 2
 
 
 def _film_flags(p, *, eta: float, sigma: float, Ks: float, mu_dry: float) -> None:
@@ -125,6 +129,7 @@ def add_fe_ehl(sub) -> None:
     d.add_argument(
         "--size", type=length("--size"), default=None, help="element size [m] (default t/3)"
     )
+    _rim_refine_flag(d, default=START_REFINE)
     # the thesis's rough rim (Table 5.1) in water
     _film_flags(d, eta=1e-3, sigma=6.7e-6, Ks=0.0115, mu_dry=0.9)
     d.set_defaults(func=run_fe_ehl)
@@ -171,9 +176,13 @@ def run_fe_ehl(args) -> int:
         rows = [["h_min [m]", r.h_min], ["h_central [m]", r.h_central], ["mu [-]", r.mu]]
         rows += [["load [N/m]", r.load], ["iterations", r.iterations], ["dofs", r.dofs]]
     else:
-        model = lubricated_disk_from(args, disk_from_args(args), eta=args.viscosity, Ks=args.Ks)
-        report = _progress(args, f"fe-ehl disk: {model.dofs} DOFs, dry contact first ...")
-        results = model.run(sorted(args.speed), progress=report)
+        speeds = sorted(args.speed)
+        _progress(args, "fe-ehl disk: dry contact first ...")
+        model, _ = lubricated_disk_from(
+            args, disk_from_args(args), eta=args.viscosity, Ks=args.Ks, first_speed=speeds[0]
+        )
+        report = _progress(args, f"fe-ehl disk: {model.dofs} DOFs")
+        results = model.run(speeds, progress=report)
         r = results[-1]
         payload = r.summary()
         payload.update(oversize_pct=args.oversize, material=args.material)
@@ -194,27 +203,44 @@ def run_fe_ehl(args) -> int:
     return 0
 
 
-def lubricated_disk_from(args, disk, *, eta: float, Ks: float):
-    """The lubricated FE disk of the flags: ``--material`` (normalized in ``args``), ``--E``,
-    ``--nu``, ``--oversize``, ``--sigma``, ``--mu-dry``, ``--dp`` and ``--size``; the
-    viscosity ``eta`` [Pa s] and the Greenwood-Williamson number ``Ks`` [-] are passed, as
-    ``fe-ehl disk`` and ``stribeck --model fe`` spell their flags differently."""
+def _rim_refine_flag(p, default) -> None:
+    p.add_argument(
+        "--rim-refine",
+        type=whole("--rim-refine", 1, 7),
+        default=default,
+        help=f"halvings of the element size at the rim (default {START_REFINE}; above it the "
+        "mesh is reached by mesh sequencing from the default one at the first speed)",
+    )
+
+
+def lubricated_disk_from(args, disk, *, eta: float, Ks: float, first_speed: float):
+    """The lubricated FE disk of the flags, started at ``first_speed`` [m/s].
+
+    ``--material`` (normalized in ``args``), ``--E``, ``--nu``, ``--oversize``,
+    ``--sigma``, ``--mu-dry``, ``--dp``, ``--size`` and ``--rim-refine``; the viscosity
+    ``eta`` [Pa s] and the Greenwood-Williamson number ``Ks`` [-] are passed, as
+    ``fe-ehl disk`` and ``stribeck --model fe`` spell their flags differently. A rim
+    refined beyond the default is reached by mesh sequencing
+    (:func:`~pigfem.fem.lubricated.disk.mesh_ladder`) from the default mesh, which also
+    holds the dry contact. Returns ``(model, dry_model)``.
+    """
     from pigfem.core.inputs import DEFAULT_MATERIAL, material_from, material_name
-    from pigfem.fem.lubricated.disk import LubricatedDisk
+    from pigfem.fem.lubricated.disk import LubricatedDisk, mesh_ladder
 
     args.material = material_name(args.material or DEFAULT_MATERIAL)
     material = material_from(args.material, young_from_args(args, "fem"), args.nu)
-    return LubricatedDisk(
-        disk,
-        material,
-        args.oversize,
-        eta=eta,
-        sigma=args.sigma,
-        Ks=Ks,
-        mu_dry=args.mu_dry,
-        dp=args.dp,
-        size=args.size,
-    )
+    kw = dict(eta=eta, sigma=args.sigma, Ks=Ks, mu_dry=args.mu_dry, dp=args.dp)
+    refine = args.rim_refine if args.rim_refine is not None else START_REFINE
+    if refine <= START_REFINE:
+        model = LubricatedDisk(disk, material, args.oversize, size=args.size, refine=refine, **kw)
+        return model, model
+    size = args.size if args.size is not None else disk.t / 3.0
+    meshes = [(size, k) for k in range(START_REFINE, refine)]
+    rungs = mesh_ladder(disk, material, args.oversize, first_speed, meshes, **kw)
+    # the last mesh only started: its Newton iterations count in the first record of run()
+    model = LubricatedDisk(disk, material, args.oversize, size=size, refine=refine, **kw)
+    model.start_from(rungs[-1].model)
+    return model, rungs[0].model
 
 
 def add_fe_stribeck_flags(p) -> None:
@@ -225,6 +251,13 @@ def add_fe_stribeck_flags(p) -> None:
     g.add_argument("--clamping", type=finite("--clamping"), help="clamping rate rp/rs [-]")
     add_material_flags(g)
     g.add_argument("--size", type=length("--size"), default=None, help="element size [m] (t/3)")
+    _rim_refine_flag(g, default=None)
+    g.add_argument(
+        "--edge-radius",
+        type=finite("--edge-radius"),
+        default=None,
+        help="radius of the rounded front rim corner [m] (in place of --chamfer)",
+    )
     g.add_argument(
         "--no-progress", action="store_true", help="no line per converged speed on stderr"
     )
@@ -243,22 +276,32 @@ def run_fe_stribeck(args, speeds) -> int:
     if args.disk is None:
         raise InputError("stribeck --model fe needs --disk NAME (bh-53, bh-76, ...)")
     t0 = time.perf_counter()
-    disk = disk_from(args.disk, chamfer=args.chamfer, clamping=args.clamping)
-    model = lubricated_disk_from(args, disk, eta=args.eta, Ks=args.ks)
-    report = _progress(
-        args,
-        f"stribeck (FE): {args.disk} at {args.oversize:g} % oversize, chamfer "
-        f"{disk.chamfer * 1e3:g} mm, {len(speeds)} speeds, {model.dofs} DOFs, "
-        "dry contact first ...",
+    disk = disk_from(
+        args.disk, chamfer=args.chamfer, clamping=args.clamping, edge_radius=args.edge_radius
     )
+    rim = (
+        f"rounded {disk.edge_radius * 1e3:g} mm"
+        if disk.edge_radius
+        else f"chamfer {disk.chamfer * 1e3:g} mm"
+    )
+    _progress(
+        args,
+        f"stribeck (FE): {args.disk} at {args.oversize:g} % oversize, {rim}, "
+        f"{len(speeds)} speeds, dry contact first ...",
+    )
+    model, dry_model = lubricated_disk_from(
+        args, disk, eta=args.eta, Ks=args.ks, first_speed=float(speeds[0])
+    )
+    report = _progress(args, f"stribeck (FE): {model.dofs} DOFs")
     results = model.run([float(u) for u in speeds], progress=report)
-    dry, _, dry_length, dry_time = model.dry_state()
+    dry, _, dry_length, dry_time = dry_model.dry_state()
     fields = ("fwall", "ffriction", "h_min", "h_central", "fluid_share", "contact_length")
     payload = {
         "model": "fe",
         "disk": args.disk,
         "oversize_pct": float(args.oversize),
         "chamfer": float(disk.chamfer),
+        "edge_radius": float(disk.edge_radius),
         "clamping": float(disk.clamping),
         "material": args.material,
         "speed": [r.speed for r in results],
@@ -275,10 +318,7 @@ def run_fe_stribeck(args, speeds) -> int:
         "plot": args.plot,
     }
     if args.plot:
-        title = (
-            f"FE soft-EHL Stribeck curve: {args.disk}, {args.oversize:g} % oversize, "
-            f"chamfer {disk.chamfer * 1e3:g} mm"
-        )
+        title = f"FE soft-EHL Stribeck curve: {args.disk}, {args.oversize:g} % oversize, {rim}"
         plot_fe_stribeck(results, args.plot, mu_dry=args.mu_dry, title=title)
 
     def table() -> str:

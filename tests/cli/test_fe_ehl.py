@@ -47,3 +47,21 @@ def test_cli_fe_ehl_several_speeds_is_one_stribeck_curve(capsys):
     # the speeds run upward from the dry state; the top-level record is the fastest one
     assert [c["speed"] for c in out["curve"]] == [0.01, 1.0]
     assert out["speed"] == 1.0 and out["mu"] == out["curve"][-1]["mu"]
+
+
+def test_cli_fe_ehl_disk_refined_rounded_rim(capsys):
+    # a rounded rim two refinements beyond the default, reached by mesh sequencing
+    argv = ["fe-ehl", "disk", "--disk", "bh-53", "--edge-radius", "0.005", "--oversize", "3"]
+    argv += ["--speed", "1", "--size", "0.0075", "--rim-refine", "3", "--json", "--no-progress"]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert DISK_KEYS <= set(out)
+    # the start on the finest mesh is counted; the film carries part of the wall force
+    assert out["iterations"] > 0 and 0.0 < out["fluid_share"] < 1.0
+    assert out["dofs"] > 2000 and 0.0 < out["mu"] < 0.9
+
+
+def test_cli_analytical_models_refuse_a_rounded_rim(capsys):
+    argv = ["wall-force", "--disk", "bh-53", "--edge-radius", "0.005", "--oversize", "3"]
+    assert main([*argv, "--mu", "0.3"]) == 2
+    assert "rounded edge" in capsys.readouterr().err

@@ -31,9 +31,9 @@ def test_fe_stribeck_json_plot_and_progress(capsys, tmp_path):
     assert out["fluid_share"][0] < out["fluid_share"][1] < out["fluid_share"][2]
     assert out["dry"]["fwall"] == pytest.approx(out["fwall"][0], rel=0.01)
     assert png.stat().st_size > 1000
-    # one line announcing the curve, then one per converged speed
+    # two lines announcing the curve (before and after the dry start), one per speed
     lines = cap.err.strip().splitlines()
-    assert len(lines) == 4 and "m/s" in lines[-1]
+    assert len(lines) == 5 and "DOFs" in lines[1] and "m/s" in lines[-1]
 
 
 def test_fe_stribeck_table_without_progress(capsys):
@@ -70,3 +70,24 @@ def test_unknown_model_is_refused(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["stribeck", "--model", "bem"])
     assert exc.value.code == 2
+
+
+def test_fe_stribeck_rounded_rim_on_a_refined_rim(capsys):
+    pytest.importorskip("gmsh")
+    pytest.importorskip("skfem")
+    argv = ["stribeck", "--model", "fe", "--disk", "bh-53", "--oversize", "3", "--size", "0.0075"]
+    argv += ["--edge-radius", "0.005", "--rim-refine", "3", "--points", "2"]
+    argv += ["--speed-min", "0.01", "--speed-max", "10", "--json", "--no-progress"]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["edge_radius"] == 0.005 and out["chamfer"] == 0.0
+    # the dry contact is the default mesh's, the curve the refined mesh's
+    assert out["dry"]["fwall"] == pytest.approx(out["fwall"][0], rel=0.01)
+    assert out["mu"][0] > out["mu"][1] and out["iterations"][0] > 0
+
+
+def test_winkler_stribeck_refuses_the_fe_rim_flags(capsys):
+    argv = ["stribeck", "--edge-radius", "0.005", "--rim-refine", "4"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "--rim-refine" in err and "--edge-radius" in err

@@ -285,7 +285,8 @@ class LubricatedDisk(DiskFEM):
             out[speed] = (q.copy(), its, now - mark[0])
             mark[0] = now
             if progress is not None:
-                progress(speed, q, its)
+                # the first speed reports the start's iterations too, as its record does
+                progress(speed, q, its + (its0 if len(out) == 1 else 0))
 
         path = speed_continuation(
             self.problem, self.contact, self.q, self.q_speed, u, progress=record
