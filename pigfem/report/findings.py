@@ -414,6 +414,31 @@ def _mesh(run: CaseRun) -> Finding | None:
     )
 
 
+def _fe_ehl(run: CaseRun) -> Finding | None:
+    orders = _rows(run, r"^observed order of (\S+) at ([\d.]+) m/s")
+    errors = _rows(run, r"^(\S+) \[.*\] at rim h ([\d.]+) mm vs Richardson")
+    if not orders or not errors:
+        return None
+    ok = all(r.passed for _, r in orders + errors)
+    mu = [r for m, r in errors if m.group(1) == "mu"]
+    speed = orders[0][0].group(2)
+    number = "observed orders " + " / ".join(f"{r.value:.2f}" for _, r in orders)
+    number += " (" + " / ".join(m.group(1) for m, _ in orders) + ")"
+    if mu:
+        number = f"mu {mu[0].reference:.3f} at {speed} m/s (extrapolated); {number}"
+    number += f"; finest rung within {_pct(max(r.error for _, r in errors))}"
+    return Finding(
+        claim="lubrication coupled to the large-deformation FE disk (future work)",
+        source="Ch. 7, 9.2.2",
+        verdict="built, mesh-converged" if ok else "built, not converged",
+        number=number,
+        why="bh-53 at 3 % with a 5 mm rounded rim: second order in the rim element size; "
+        "a chamfered rim does not converge (fe_ehl_chamfer)",
+        case=run.case,
+        status="ok" if ok else "bad",
+    )
+
+
 #: (case, claim, source, reader) in the order of the findings table
 _CLAIMS: tuple[tuple[str, str, str, Callable[[CaseRun], Finding | None]], ...] = (
     ("correction_factor", "correction factor 1.45, constant", "Ch. 3.3", _correction),
@@ -425,6 +450,7 @@ _CLAIMS: tuple[tuple[str, str, str, Callable[[CaseRun], Finding | None]], ...] =
     ("ehl_table51", "Table 5.1 film height", "Table 5.1", _ehl_film),
     ("ehl_table51", "Table 5.1 conservation of force", "Table 5.1", _ehl_force),
     ("bem_lubrication", "BEM lubrication 5.2 sigma", "Ch. 7", _bem_lubrication),
+    ("fe_ehl_convergence", "lubricated FE disk", "Ch. 7, 9.2.2", _fe_ehl),
     ("bypass_pressure_drop", "bypass Cd", "Ch. 8", _bypass),
 )
 
