@@ -230,3 +230,29 @@ def profile(r):
     on = np.flatnonzero(r.h < PROFILE_H)
     sl = slice(max(on.min() - 1, 0), min(on.max() + 2, r.z.size)) if on.size else slice(None)
     return {"x": r.z[sl].tolist(), "h": r.h[sl].tolist(), "p": r.p[sl].tolist()}
+
+
+def profile_figure(plt, profiles, title, fine=None):
+    """Film thickness and pressure along the wall at each speed (``profile`` records);
+    ``fine`` the same speeds on a finer rim, dashed. Returns the figure."""
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for i, (speed, p) in enumerate(profiles.items()):
+        col = colors[i % len(colors)]
+        z = np.asarray(p["x"]) * 1e3
+        ax[0].semilogy(z, np.asarray(p["h"]) * 1e6, "o-", ms=3, color=col, label=speed)
+        ax[1].plot(z, np.asarray(p["p"]) / 1e6, "o-", ms=3, color=col, label=speed)
+        q = (fine or {}).get(speed)
+        if q:
+            zf = np.asarray(q["x"]) * 1e3
+            ax[0].semilogy(zf, np.asarray(q["h"]) * 1e6, "--", color=col, lw=0.8)
+            ax[1].plot(zf, np.asarray(q["p"]) / 1e6, "--", color=col, lw=0.8)
+    ax[0].set(xlabel="z along the wall [mm]", ylabel="film thickness h [um]")
+    ax[0].set_title(title, fontsize=9)
+    ax[1].set(xlabel="z along the wall [mm]", ylabel="film + asperity pressure [MPa]")
+    if fine:
+        ax[1].set_title("dashed: rim refined once more", fontsize=8)
+    for a in ax:
+        a.grid(True, which="both", alpha=0.3)
+        a.legend(fontsize=7, title="U [m/s]")
+    return fig

@@ -35,11 +35,12 @@ the rim back less, and the contact moves 4 mm forward along the wall (second fig
 The Winkler-EHL curves on a flat 5 mm land stay nearly flat (0.63 to 0.53 at 3 %, 0.99
 to 0.85 at 1 %, 0.38 at 6 %, 0.26-0.32 for bh-76) and the FE curves fall through them: at
 1 % the Winkler mu lies above the FE one at every speed, at 3 %, 6 % and for bh-76 below
-it at 0.1-1 m/s and above it from a few m/s on. The two share the film physics and
-differ in the contact surface: a flat land on independent springs against the curved,
-elastically flattened edge of a continuum. The chamfered rim of ``fe_ehl_stribeck`` stays
-near mu_dry on the default mesh only because that mesh cannot resolve its film
-(``fe_ehl_chamfer``).
+it at 0.1-1 m/s and above it from a few m/s on (the 1 % Winkler curve above mu_dry: its
+asperities carry more than Fwall, the conservation of force of ``ehl_limits``). The two
+share the film physics and differ in the contact surface: a flat land on independent
+springs against the curved, elastically flattened edge of a continuum. The chamfered rim
+of ``fe_ehl_stribeck`` stays near mu_dry on the default mesh only because that mesh cannot
+resolve its film (``fe_ehl_chamfer``).
 """
 
 from __future__ import annotations
@@ -50,7 +51,7 @@ import numpy as np
 
 from pigfem.verify import Case
 
-from ._stribeck import NU, E, checks, listed, profile, side_by_side, winkler
+from ._stribeck import NU, E, checks, listed, profile, profile_figure, side_by_side, winkler
 from ._stribeck import series as curve_series
 
 NAME = "fe_ehl_rounded"
@@ -137,18 +138,7 @@ def figures(run, outdir):
     paths = [save(fig, outdir / "fe_ehl_rounded.png")]
     prof = s.get("profiles", {})
     if prof:
-        fig, ax = plt.subplots(1, 2, figsize=(11, 4))
-        for i, (speed, p) in enumerate(prof.items()):
-            col = colors[i % len(colors)]
-            z = np.asarray(p["x"]) * 1e3
-            ax[0].semilogy(z, np.asarray(p["h"]) * 1e6, "-", color=col, label=speed)
-            ax[1].plot(z, np.asarray(p["p"]) / 1e6, "-", color=col, label=speed)
-        ax[0].set(xlabel="z along the wall [mm]", ylabel="film thickness h [um]")
-        ax[0].set_title(next(iter(curves), ""), fontsize=9)
-        ax[1].set(xlabel="z along the wall [mm]", ylabel="film + asperity pressure [MPa]")
-        for a in ax:
-            a.grid(True, which="both", alpha=0.3)
-            a.legend(fontsize=7, title="U [m/s]")
+        fig = profile_figure(plt, prof, next(iter(curves), ""))
         paths.append(save(fig, outdir / "fe_ehl_rounded_profiles.png"))
     return paths
 

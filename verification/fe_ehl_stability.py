@@ -3,9 +3,11 @@
 The bh-53 disk at 3 % (Hencky, coarse mesh at the quick level) continued from its dry state
 to speeds 1e-4 .. 1e2 m/s with viscosities 1e-4 .. 1 Pa s and a pressure drop of 0 and
 1 bar; at the full level also nu = 0.4999 (mixed u/p), the 76 % clamping, Mooney-Rivlin and
-a 5 mm chamfer. Each entry must converge (positive film, positive wall force, finite mu) or
-raise a named error (a ``ConvergenceError`` naming the last converged speed, a
-``GeometryError`` for a geometry the disk model cannot mesh).
+a 5 mm chamfer. Rounded rims reached by mesh sequencing (fine rims, a viscous film lifting
+the rim, a 1 mm edge radius under the default mesh's rim elements). Each entry must
+converge (positive film, positive wall force, finite mu) or raise a named error (a
+``ConvergenceError`` naming the last converged speed, a ``GeometryError`` for a geometry
+the disk model cannot mesh).
 """
 
 from __future__ import annotations
@@ -37,6 +39,18 @@ VARIANTS = (
 )
 
 
+#: (edge radius [m], speed [m/s], viscosity [Pa s], meshes (size [m], refine [-])) of the
+#: rounded rims, each a mesh ladder from the dry state of its first mesh
+ROUNDED = {
+    "quick": ((0.005, 1e2, 1.0, ((0.0075, 1), (0.0075, 2))),),
+    "full": (
+        (0.005, 1e2, 1.0, tuple((0.005, k) for k in range(2, 6))),
+        (0.005, 1e-4, 1e-3, tuple((0.005, k) for k in range(2, 6))),
+        (0.001, 10.0, 1e-3, tuple((0.005, k) for k in range(2, 7))),
+    ),
+}
+
+
 def _sane(r):
     return r.h_min > 0 and r.fwall > 0 and 0 <= r.mu < 10
 
@@ -51,7 +65,7 @@ def _describe(r):
 def compute(level):
     from pigfem.core.inputs import material_from
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.fem.lubricated.disk import LubricatedDisk
+    from pigfem.fem.lubricated.disk import LubricatedDisk, mesh_ladder
     from pigfem.verify import probe
 
     size = SIZE[level]
@@ -94,6 +108,24 @@ def compute(level):
                     iterations=lambda r: r.iterations,
                 )
             )
+    for radius, speed, eta, meshes in ROUNDED[level]:
+
+        def run(radius=radius, speed=speed, eta=eta, meshes=meshes):
+            d = get_disk("bh-53", edge_radius=radius)
+            return mesh_ladder(d, material, 3.0, speed, meshes, eta=eta)[-1].result
+
+        rim = meshes[-1][0] / 2 ** meshes[-1][1]
+        entries.append(
+            probe(
+                "fe-ehl",
+                f"bh-53 3 % rounded {radius * 1e3:g} mm, rim {rim * 1e3:.3g} mm by mesh "
+                f"sequencing, u={speed:g} m/s eta={eta:g} Pa s",
+                run,
+                sane=_sane,
+                describe=_describe,
+                iterations=lambda r: r.iterations,
+            )
+        )
     results = [stability_summary(NAME, entries, SOURCE)]
     return {"results": results, "stability": entries}
 
@@ -106,7 +138,8 @@ CASE = Case(
     tolerance_reason="Every entry acceptable: converged with a sane state or a named error.",
     compute=compute,
     ladders={
-        "quick": "coarse mesh, 3 film extremes on one dry state",
-        "full": "default mesh, 7 film extremes + nu 0.4999, 76 % clamping, MR, chamfer",
+        "quick": "coarse mesh, 3 film extremes on one dry state; a viscous rounded rim",
+        "full": "default mesh, 7 film extremes + nu 0.4999, 76 % clamping, MR, chamfer; "
+        "rounded rims on fine meshes",
     },
 )

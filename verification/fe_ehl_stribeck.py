@@ -60,7 +60,7 @@ import numpy as np
 
 from pigfem.verify import Case, compare
 
-from ._stribeck import NU, E, at, checks, listed, profile, side_by_side, winkler
+from ._stribeck import NU, E, at, checks, listed, profile, profile_figure, side_by_side, winkler
 from ._stribeck import series as curve_series
 
 NAME = "fe_ehl_stribeck"
@@ -219,25 +219,8 @@ def figures(run, outdir):
 
     prof = s.get("profiles", {})
     if prof:
-        fig, ax = plt.subplots(1, 2, figsize=(11, 4))
-        for i, (speed, p) in enumerate(prof.items()):
-            col = colors[i % len(colors)]
-            z = np.asarray(p["x"]) * 1e3
-            ax[0].semilogy(z, np.asarray(p["h"]) * 1e6, "o-", ms=3, color=col, label=speed)
-            ax[1].plot(z, np.asarray(p["p"]) / 1e6, "o-", ms=3, color=col, label=speed)
-            q = s.get("profiles_fine", {}).get(speed)
-            if q:
-                zf = np.asarray(q["x"]) * 1e3
-                ax[0].semilogy(zf, np.asarray(q["h"]) * 1e6, "--", color=col, lw=0.8)
-                ax[1].plot(zf, np.asarray(q["p"]) / 1e6, "--", color=col, lw=0.8)
-        label = next(iter(curves), "")
-        ax[0].set(xlabel="z along the wall [mm]", ylabel="film thickness h [um]", title=label)
-        ax[1].set(xlabel="z along the wall [mm]", ylabel="film + asperity pressure [MPa]")
-        if s.get("profiles_fine"):
-            ax[1].set_title("dashed: rim refined once more", fontsize=8)
-        for a in ax:
-            a.grid(True, which="both", alpha=0.3)
-            a.legend(fontsize=7, title="U [m/s]")
+        title = next(iter(curves), "")
+        fig = profile_figure(plt, prof, title, s.get("profiles_fine"))
         paths.append(save(fig, outdir / "fe_ehl_stribeck_profiles.png"))
     return paths
 
