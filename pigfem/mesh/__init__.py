@@ -1,6 +1,6 @@
 """gmsh meshes with named boundaries as scikit-fem meshes, and their on-disk cache.
 
-Only :mod:`pigfem.mesh.geometry` imports gmsh, and only when a mesh is not in the cache."""
+Only :mod:`pigfem.mesh.build` imports gmsh, and only when a mesh is not in the cache."""
 
 from pigfem.core.lazy import lazy_exports
 

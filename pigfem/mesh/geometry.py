@@ -15,29 +15,28 @@ Three geometries, all in the meridian / plane-strain plane with coordinate 0 = `
 
 Meshes are first order (scikit-fem 12.0 keeps the boundary tags of first-order gmsh meshes
 only and drops those of second-order ones); the FEM puts ``ElementTriP2`` on them, and
-``half_cylinder_mesh(..., order=2)`` returns a ``MeshTri2`` with its arc mid-edge nodes on the
-circle. Conversion reads the gmsh API directly (nodes, elements, the line elements of each
-physical curve) and matches boundary segments to ``mesh.facets`` (:mod:`pigfem.mesh.data`),
+``half_cylinder_mesh(..., order=2)`` and ``disk_mesh(..., order=2)`` return a ``MeshTri2``
+with the mid-edge nodes of their arcs on the circle. Conversion reads the gmsh API
+directly (nodes, elements, the line elements of each physical curve) and matches boundary segments to ``mesh.facets`` (:mod:`pigfem.mesh.data`),
 so no tag passes through a file; ``MeshResult.write`` gives ``.msh`` files that
 ``skfem.MeshTri.load`` reads back with the same boundaries.
 
 A mesh is cached as one ``.npz`` in ``meshes/`` (or ``$PIGFEM_MESH_CACHE``, or the
 ``cache_dir`` argument) keyed by a hash of the geometry, the sizes, the gmsh version (read
-from the package metadata, so a cache hit never imports gmsh) and :data:`MESH_CODE_VERSION`.
+from the package metadata, so a cache hit never imports gmsh) and :data:`MESH_CODE_VERSION`
+(:mod:`pigfem.mesh.build` runs gmsh and the cache).
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
-import threading
-from importlib import metadata
 
 import numpy as np
 
 from pigfem.core.errors import GeometryError, InputError
-from pigfem.mesh.data import MeshInfo, MeshResult, assemble, cache_dir, load, min_angles_deg, store
+from pigfem.mesh.build import GRADING, MESH_CODE_VERSION, build
+from pigfem.mesh.build import spec as make_spec
+from pigfem.mesh.data import MeshInfo, MeshResult, cache_dir, min_angles_deg
 
 __all__ = [
     "MAX_ELEMENTS",
@@ -51,15 +50,10 @@ __all__ = [
     "rectangle_mesh",
 ]
 
-#: bump when the geometry or meshing code changes, so stale cache entries are not reused
-MESH_CODE_VERSION = 2
 #: refuse meshes beyond this many estimated elements (a size typo in mm instead of m)
 MAX_ELEMENTS = 2_000_000
 #: most halvings of the element size at refined features (2**8 = 256 x finer)
 MAX_REFINE = 8
-#: linear size ramp length in units of (size - fine size): growth about 1.25 per element
-_GRADING = 4.0
-_GMSH_LOCK = threading.Lock()
 
 
 # ---------------------------------------------------------------- public builders
@@ -168,8 +162,8 @@ def disk_mesh(
         params["edge_radius"] = re
     if order not in (1, 2) or (order == 2 and element != "triangle"):
         raise InputError(f"order must be 1, or 2 with triangles, got {order!r} ({element})")
-    spec = _spec("disk", params, pts, curves, fine, size, refine, element)
-    return _build(spec, cache_dir, use_cache, order)
+    spec = make_spec("disk", params, pts, curves, fine, size, refine, element)
+    return build(spec, cache_dir, use_cache, order)
 
 
 def half_cylinder_mesh(
@@ -241,8 +235,8 @@ def half_cylinder_mesh(
     if order not in (1, 2) or (order == 2 and element != "triangle"):
         raise InputError(f"order must be 1, or 2 with triangles, got {order!r} ({element})")
     params = {"radius": R, "contact_width": w, "quarter": bool(quarter)}
-    spec = _spec("half_cylinder", params, pts, curves, fine, size, refine, element)
-    return _build(spec, cache_dir, use_cache, order)
+    spec = make_spec("half_cylinder", params, pts, curves, fine, size, refine, element)
+    return build(spec, cache_dir, use_cache, order)
 
 
 def rectangle_mesh(
@@ -287,13 +281,13 @@ def rectangle_mesh(
         ("line", 3, 0, "left"),
     ]
     params = {"length": L, "height": H, "origin": [x0, y0]}
-    spec = _spec("rectangle", params, pts, curves, [], size, 0, element)
+    spec = make_spec("rectangle", params, pts, curves, [], size, 0, element)
     if structured:
         spec["structured"] = [
             max(1, math.ceil(L / size - 1e-9)),
             max(1, math.ceil(H / size - 1e-9)),
         ]
-    return _build(spec, cache_dir, use_cache)
+    return build(spec, cache_dir, use_cache)
 
 
 # ---------------------------------------------------------------- validation
@@ -332,180 +326,11 @@ def _check_count(area, hmin, size, fine_extent=None, *, fine_length=0.0, fine_po
     if fine_extent is not None:
         fine = min(area, 4.0 * fine_extent**2) / (a * hmin**2)
     else:
-        band = 2.0 * fine_length * (1.0 + _GRADING) / (a * hmin)
-        band += fine_points * 2 * math.pi * _GRADING**2 * (1.0 + math.log(size / hmin)) / a
+        band = 2.0 * fine_length * (1.0 + GRADING) / (a * hmin)
+        band += fine_points * 2 * math.pi * GRADING**2 * (1.0 + math.log(size / hmin)) / a
         fine = min(area / (a * hmin**2), band)
     if coarse + fine > MAX_ELEMENTS:
         raise GeometryError(
             f"about {coarse + fine:.3g} elements exceed MAX_ELEMENTS={MAX_ELEMENTS} "
             f"(size {size:.3g} m, fine size {hmin:.3g} m): are the sizes in metres?"
         )
-
-
-# ---------------------------------------------------------------- spec, cache, gmsh
-def _spec(kind, params, pts, curves, fine, size, refine, element) -> dict:
-    if element not in ("triangle", "quad"):
-        raise InputError(f"element must be 'triangle' or 'quad', got {element!r}")
-    return {
-        "kind": kind,
-        "params": params,
-        "points": [[float(x), float(y)] for x, y in pts],
-        "curves": [list(c) for c in curves],
-        "fine": [[f[0], list(f[1])] for f in fine],
-        "size": float(size),
-        "refine": int(refine),
-        "element": element,
-    }
-
-
-def _gmsh_version() -> str:
-    try:
-        return metadata.version("gmsh")
-    except metadata.PackageNotFoundError:  # a system gmsh without pip metadata
-        return "unknown"
-
-
-def _key(spec) -> str:
-    blob = json.dumps(
-        {"spec": spec, "gmsh": _gmsh_version(), "code": MESH_CODE_VERSION}, sort_keys=True
-    )
-    return hashlib.sha256(blob.encode()).hexdigest()[:20]
-
-
-def _build(spec, cache, use_cache, order=1) -> MeshResult:
-    key = _key(spec)
-    path = cache_dir(cache) / f"{spec['kind']}-{key}.npz"
-    cached = load(path) if use_cache else None
-    if cached is not None:
-        return assemble(spec, key, _gmsh_version(), *cached, True, order=order)
-    p, t, segs = _run_gmsh(spec)
-    result = assemble(spec, key, _gmsh_version(), p, t, segs, False, order=order)
-    if use_cache:
-        store(path, p, t, segs, result.info)
-    return result
-
-
-def _run_gmsh(spec):
-    """Build the geometry of ``spec`` in gmsh, mesh it, and return (p, t, segments)."""
-    import gmsh
-
-    # gmsh keeps one global state: one mesh at a time per process
-    with _GMSH_LOCK:
-        owner = not gmsh.isInitialized()
-        if owner:
-            gmsh.initialize([], readConfigFiles=False, interruptible=False)
-        terminal = gmsh.option.getNumber("General.Terminal")
-        try:
-            gmsh.option.setNumber("General.Terminal", 0)
-            gmsh.model.add(f"pigfem-{spec['kind']}")
-            return _mesh_spec(gmsh, spec)
-        except Exception as exc:  # gmsh raises bare Exceptions with its last error
-            raise GeometryError(f"gmsh could not mesh the {spec['kind']}: {exc}") from exc
-        finally:
-            if owner:
-                gmsh.finalize()
-            else:  # leave the caller's gmsh state as it was
-                gmsh.model.remove()
-                gmsh.option.setNumber("General.Terminal", terminal)
-
-
-def _mesh_spec(gmsh, spec):
-    geo, opt = gmsh.model.geo, gmsh.option
-    quad = spec["element"] == "quad"
-    grid = spec.get("structured")
-    # a quad subdivision halves every edge, so mesh twice as coarse first
-    scale = 2.0 if quad and not grid else 1.0
-    size, hmin = scale * spec["size"], scale * spec["size"] / 2.0 ** spec["refine"]
-    ptag = [geo.addPoint(x, y, 0.0, size) for x, y in spec["points"]]
-    ctag, groups = [], {}
-    for c in spec["curves"]:
-        if c[0] == "line":
-            tag = geo.addLine(ptag[c[1]], ptag[c[2]])
-        else:
-            tag = geo.addCircleArc(ptag[c[1]], ptag[c[2]], ptag[c[3]])
-        ctag.append(tag)
-        groups.setdefault(c[-1], []).append(tag)
-    loop = geo.addCurveLoop(ctag)
-    surf = geo.addPlaneSurface([loop])
-    geo.synchronize()
-    for name, tags in groups.items():
-        gmsh.model.addPhysicalGroup(1, tags, name=name)
-    gmsh.model.addPhysicalGroup(2, [surf], name=spec["kind"])
-
-    field = gmsh.model.mesh.field
-    fields = []
-    for what, idx in spec["fine"] if spec["refine"] > 0 else []:
-        d = field.add("Distance")
-        if what == "points":
-            field.setNumbers(d, "PointsList", [ptag[i] for i in idx])
-        else:
-            field.setNumbers(d, "CurvesList", [ctag[i] for i in idx])
-            # sample each curve at half the fine size, so the field sees the whole curve
-            longest = max(_curve_length(spec, spec["curves"][i]) for i in idx)
-            field.setNumber(d, "Sampling", int(min(2e4, max(100, 2 * longest / hmin))))
-        th = field.add("Threshold")
-        field.setNumber(th, "InField", d)
-        field.setNumber(th, "SizeMin", hmin)
-        field.setNumber(th, "SizeMax", size)
-        field.setNumber(th, "DistMin", hmin)
-        field.setNumber(th, "DistMax", hmin + _GRADING * (size - hmin))
-        fields.append(th)
-    cst = field.add("MathEval")
-    field.setString(cst, "F", repr(size))
-    fields.append(cst)
-    fmin = field.add("Min")
-    field.setNumbers(fmin, "FieldsList", fields)
-    field.setAsBackgroundMesh(fmin)
-    opt.setNumber("Mesh.MeshSizeExtendFromBoundary", 0)
-    opt.setNumber("Mesh.MeshSizeFromPoints", 0)
-    opt.setNumber("Mesh.MeshSizeFromCurvature", 0)
-    opt.setNumber("Mesh.Algorithm", 8 if quad else 6)
-    if grid:
-        for tag, nseg in zip(ctag, grid * 2, strict=True):
-            gmsh.model.mesh.setTransfiniteCurve(tag, nseg + 1)
-        gmsh.model.mesh.setTransfiniteSurface(surf)
-        if quad:
-            gmsh.model.mesh.setRecombine(2, surf)
-    elif quad:
-        opt.setNumber("Mesh.RecombineAll", 1)
-        opt.setNumber("Mesh.SubdivisionAlgorithm", 1)
-    gmsh.model.mesh.generate(2)
-    return _extract(gmsh, groups, quad)
-
-
-def _curve_length(spec, curve) -> float:
-    """Length of a line or circular arc of ``spec`` [m]."""
-    pts = np.asarray(spec["points"], dtype=float)
-    if curve[0] == "line":
-        return float(np.linalg.norm(pts[curve[2]] - pts[curve[1]]))
-    a, c, b = pts[curve[1]], pts[curve[2]], pts[curve[3]]
-    u, v = a - c, b - c
-    angle = math.atan2(abs(u[0] * v[1] - u[1] * v[0]), float(u @ v))
-    return float(np.linalg.norm(u)) * angle
-
-
-def _extract(gmsh, groups, quad):
-    mesh = gmsh.model.mesh
-    tags, coords, _ = mesh.getNodes()
-    lookup = np.full(int(tags.max()) + 1, -1, dtype=np.int64)
-    lookup[tags.astype(np.int64)] = np.arange(tags.size)
-    xy = coords.reshape(-1, 3)[:, :2].T
-    etype, k = (3, 4) if quad else (2, 3)
-    _, enodes = mesh.getElementsByType(etype)
-    if enodes.size == 0:
-        raise GeometryError("gmsh produced no elements")
-    if quad and mesh.getElementsByType(2)[0].size:
-        raise GeometryError("gmsh left triangles in a quadrilateral mesh")
-    t = lookup[enodes.astype(np.int64)].reshape(-1, k).T
-    segs = {}
-    for name, ctags in groups.items():
-        parts = [mesh.getElementsByType(1, c)[1] for c in ctags]
-        segs[name] = lookup[np.concatenate(parts).astype(np.int64)].reshape(-1, 2).T
-    # drop geometry-only nodes (the arc centre) and renumber compactly
-    used = np.unique(t)
-    new = np.full(xy.shape[1], -1, dtype=np.int64)
-    new[used] = np.arange(used.size)
-    segs = {n: new[s] for n, s in segs.items()}
-    if any(np.any(s < 0) for s in segs.values()):
-        raise GeometryError("a boundary segment references a node of no element")
-    return xy[:, used], new[t], segs
