@@ -17,9 +17,10 @@ Meshes are first order (scikit-fem 12.0 keeps the boundary tags of first-order g
 only and drops those of second-order ones); the FEM puts ``ElementTriP2`` on them, and
 ``half_cylinder_mesh(..., order=2)`` and ``disk_mesh(..., order=2)`` return a ``MeshTri2``
 with the mid-edge nodes of their arcs on the circle. Conversion reads the gmsh API
-directly (nodes, elements, the line elements of each physical curve) and matches boundary segments to ``mesh.facets`` (:mod:`pigfem.mesh.data`),
-so no tag passes through a file; ``MeshResult.write`` gives ``.msh`` files that
-``skfem.MeshTri.load`` reads back with the same boundaries.
+directly (nodes, elements, the line elements of each physical curve) and matches boundary
+segments to ``mesh.facets`` (:mod:`pigfem.mesh.data`), so no tag passes through a file;
+``MeshResult.write`` gives ``.msh`` files that ``skfem.MeshTri.load`` reads back with the
+same boundaries.
 
 A mesh is cached as one ``.npz`` in ``meshes/`` (or ``$PIGFEM_MESH_CACHE``, or the
 ``cache_dir`` argument) keyed by a hash of the geometry, the sizes, the gmsh version (read
