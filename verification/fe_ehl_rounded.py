@@ -69,8 +69,6 @@ SPEEDS = {
 }
 #: element size [m] (the default t/3) and the rim refinement of the curve's mesh
 SIZE, REFINE = 0.005, {"quick": 4, "full": 5}
-#: the mesh of the dry start (the default: rim elements SIZE / 4)
-START = 2
 #: speeds of the film and pressure profiles (second figure) [m/s]
 PROFILES = (0.01, 1.0, 100.0)
 
@@ -80,19 +78,19 @@ def _label(disk, oversize) -> str:
 
 
 def _curve(disk_name, oversize, speeds, refine):
-    """The curve on the refined rim: mesh sequencing at the first speed, then the speeds."""
+    """The curve on the refined rim: mesh sequencing at the first speed, then the speeds;
+    also the start mesh's record at the first speed (for the dry limit on its mesh)."""
     from pigfem.core.materials import Hencky
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.fem.lubricated.disk import mesh_ladder
+    from pigfem.fem.lubricated.disk import refined_disk
 
     disk = get_disk(disk_name, edge_radius=EDGE_RADIUS)
     t0 = time.perf_counter()
-    meshes = [(SIZE, r) for r in range(START, refine + 1)]
-    rungs = mesh_ladder(disk, Hencky(E, NU), oversize, speeds[0], meshes)
-    model = rungs[-1].model
+    model, start = refined_disk(disk, Hencky(E, NU), oversize, refine, size=SIZE, speed=speeds[0])
     rs = model.run(list(speeds))
-    dry, _, dry_length, _ = rungs[0].model.dry_state()
-    return model, rs, dry, dry_length, time.perf_counter() - t0, rungs[0].result
+    dry, _, dry_length, _ = start.dry_state()
+    (slow,) = start.run([speeds[0]])
+    return model, rs, dry, dry_length, time.perf_counter() - t0, slow
 
 
 def compute(level):

@@ -3,8 +3,10 @@
 The bh-53 disk at 3 % (Hencky, coarse mesh at the quick level) continued from its dry state
 to speeds 1e-4 .. 1e2 m/s with viscosities 1e-4 .. 1 Pa s and a pressure drop of 0 and
 1 bar; at the full level also nu = 0.4999 (mixed u/p), the 76 % clamping, Mooney-Rivlin and
-a 5 mm chamfer. Rounded rims reached by mesh sequencing (fine rims, a viscous film lifting
-the rim, a 1 mm edge radius under the default mesh's rim elements). Each entry must
+a 5 mm chamfer. Rounded rims started by mesh sequencing and continued in speed (quick: a
+coarse one at 10 m/s; full: fine rims at 1e-4 m/s and under a 1 Pa s film that lifts the
+rim 0.8 mm off the wall at 100 m/s, a 1 mm edge radius smaller than the default mesh's rim
+elements). Each entry must
 converge (positive film, positive wall force, finite mu) or raise a named error (a
 ``ConvergenceError`` naming the last converged speed, a ``GeometryError`` for a geometry
 the disk model cannot mesh).
@@ -39,14 +41,14 @@ VARIANTS = (
 )
 
 
-#: (edge radius [m], speed [m/s], viscosity [Pa s], meshes (size [m], refine [-])) of the
-#: rounded rims, each a mesh ladder from the dry state of its first mesh
+#: (edge radius [m], speed [m/s], viscosity [Pa s], size [m], rim refine [-]) of the
+#: rounded rims, each started by mesh sequencing (refined_disk) and continued in speed
 ROUNDED = {
-    "quick": ((0.005, 1e2, 1.0, ((0.0075, 1), (0.0075, 2))),),
+    "quick": ((0.005, 10.0, 1e-3, 0.0075, 3),),
     "full": (
-        (0.005, 1e2, 1.0, tuple((0.005, k) for k in range(2, 6))),
-        (0.005, 1e-4, 1e-3, tuple((0.005, k) for k in range(2, 6))),
-        (0.001, 10.0, 1e-3, tuple((0.005, k) for k in range(2, 7))),
+        (0.005, 1e2, 1.0, 0.005, 5),
+        (0.005, 1e-4, 1e-3, 0.005, 5),
+        (0.001, 10.0, 1e-3, 0.005, 6),
     ),
 }
 
@@ -65,7 +67,7 @@ def _describe(r):
 def compute(level):
     from pigfem.core.inputs import material_from
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.fem.lubricated.disk import LubricatedDisk, mesh_ladder
+    from pigfem.fem.lubricated.disk import LubricatedDisk, refined_disk
     from pigfem.verify import probe
 
     size = SIZE[level]
@@ -108,13 +110,14 @@ def compute(level):
                     iterations=lambda r: r.iterations,
                 )
             )
-    for radius, speed, eta, meshes in ROUNDED[level]:
+    for radius, speed, eta, h, refine in ROUNDED[level]:
 
-        def run(radius=radius, speed=speed, eta=eta, meshes=meshes):
+        def run(radius=radius, speed=speed, eta=eta, h=h, refine=refine):
             d = get_disk("bh-53", edge_radius=radius)
-            return mesh_ladder(d, material, 3.0, speed, meshes, eta=eta)[-1].result
+            model, _ = refined_disk(d, material, 3.0, refine, size=h, eta=eta)
+            return model.run([speed])[-1]
 
-        rim = meshes[-1][0] / 2 ** meshes[-1][1]
+        rim = h / 2**refine
         entries.append(
             probe(
                 "fe-ehl",
@@ -138,7 +141,7 @@ CASE = Case(
     tolerance_reason="Every entry acceptable: converged with a sane state or a named error.",
     compute=compute,
     ladders={
-        "quick": "coarse mesh, 3 film extremes on one dry state; a viscous rounded rim",
+        "quick": "coarse mesh, 3 film extremes on one dry state; a rounded rim",
         "full": "default mesh, 7 film extremes + nu 0.4999, 76 % clamping, MR, chamfer; "
         "rounded rims on fine meshes",
     },

@@ -51,8 +51,6 @@ FE_STRIBECK_FLAGS = (
     ("edge_radius", "--edge-radius"),
     ("no_progress", "--no-progress"),
 )
-#: rim refinement of the dry start (the lubricated disk's default mesh)
-START_REFINE = 2
 
 
 def _film_flags(p, *, eta: float, sigma: float, Ks: float, mu_dry: float) -> None:
@@ -129,7 +127,7 @@ def add_fe_ehl(sub) -> None:
     d.add_argument(
         "--size", type=length("--size"), default=None, help="element size [m] (default t/3)"
     )
-    _rim_refine_flag(d, default=START_REFINE)
+    _rim_refine_flag(d)
     # the thesis's rough rim (Table 5.1) in water
     _film_flags(d, eta=1e-3, sigma=6.7e-6, Ks=0.0115, mu_dry=0.9)
     d.set_defaults(func=run_fe_ehl)
@@ -178,9 +176,7 @@ def run_fe_ehl(args) -> int:
     else:
         speeds = sorted(args.speed)
         _progress(args, "fe-ehl disk: dry contact first ...")
-        model, _ = lubricated_disk_from(
-            args, disk_from_args(args), eta=args.viscosity, Ks=args.Ks, first_speed=speeds[0]
-        )
+        model, _ = lubricated_disk_from(args, disk_from_args(args), eta=args.viscosity, Ks=args.Ks)
         report = _progress(args, f"fe-ehl disk: {model.dofs} DOFs")
         results = model.run(speeds, progress=report)
         r = results[-1]
@@ -203,44 +199,35 @@ def run_fe_ehl(args) -> int:
     return 0
 
 
-def _rim_refine_flag(p, default) -> None:
+def _rim_refine_flag(p) -> None:
+    # None: the model's default mesh (and a flag the Winkler Stribeck can refuse)
     p.add_argument(
         "--rim-refine",
         type=whole("--rim-refine", 1, 7),
-        default=default,
-        help=f"halvings of the element size at the rim (default {START_REFINE}; above it the "
-        "mesh is reached by mesh sequencing from the default one at the first speed)",
+        default=None,
+        help="halvings of the element size at the rim (default: the lubricated disk's "
+        "default mesh; finer rims are started by mesh sequencing from it)",
     )
 
 
-def lubricated_disk_from(args, disk, *, eta: float, Ks: float, first_speed: float):
-    """The lubricated FE disk of the flags, started at ``first_speed`` [m/s].
+def lubricated_disk_from(args, disk, *, eta: float, Ks: float):
+    """The lubricated FE disk of the flags, and the model holding its dry contact.
 
     ``--material`` (normalized in ``args``), ``--E``, ``--nu``, ``--oversize``,
     ``--sigma``, ``--mu-dry``, ``--dp``, ``--size`` and ``--rim-refine``; the viscosity
     ``eta`` [Pa s] and the Greenwood-Williamson number ``Ks`` [-] are passed, as
     ``fe-ehl disk`` and ``stribeck --model fe`` spell their flags differently. A rim
-    refined beyond the default is reached by mesh sequencing
-    (:func:`~pigfem.fem.lubricated.disk.mesh_ladder`) from the default mesh, which also
-    holds the dry contact. Returns ``(model, dry_model)``.
+    refined beyond the default is started by mesh sequencing
+    (:func:`~pigfem.fem.lubricated.disk.refined_disk`). Returns ``(model, dry_model)``.
     """
     from pigfem.core.inputs import DEFAULT_MATERIAL, material_from, material_name
-    from pigfem.fem.lubricated.disk import LubricatedDisk, mesh_ladder
+    from pigfem.fem.lubricated.disk import START_REFINE, refined_disk
 
     args.material = material_name(args.material or DEFAULT_MATERIAL)
     material = material_from(args.material, young_from_args(args, "fem"), args.nu)
     kw = dict(eta=eta, sigma=args.sigma, Ks=Ks, mu_dry=args.mu_dry, dp=args.dp)
     refine = args.rim_refine if args.rim_refine is not None else START_REFINE
-    if refine <= START_REFINE:
-        model = LubricatedDisk(disk, material, args.oversize, size=args.size, refine=refine, **kw)
-        return model, model
-    size = args.size if args.size is not None else disk.t / 3.0
-    meshes = [(size, k) for k in range(START_REFINE, refine)]
-    rungs = mesh_ladder(disk, material, args.oversize, first_speed, meshes, **kw)
-    # the last mesh only started: its Newton iterations count in the first record of run()
-    model = LubricatedDisk(disk, material, args.oversize, size=size, refine=refine, **kw)
-    model.start_from(rungs[-1].model)
-    return model, rungs[0].model
+    return refined_disk(disk, material, args.oversize, refine, size=args.size, **kw)
 
 
 def add_fe_stribeck_flags(p) -> None:
@@ -251,7 +238,7 @@ def add_fe_stribeck_flags(p) -> None:
     g.add_argument("--clamping", type=finite("--clamping"), help="clamping rate rp/rs [-]")
     add_material_flags(g)
     g.add_argument("--size", type=length("--size"), default=None, help="element size [m] (t/3)")
-    _rim_refine_flag(g, default=None)
+    _rim_refine_flag(g)
     g.add_argument(
         "--edge-radius",
         type=finite("--edge-radius"),
@@ -289,9 +276,7 @@ def run_fe_stribeck(args, speeds) -> int:
         f"stribeck (FE): {args.disk} at {args.oversize:g} % oversize, {rim}, "
         f"{len(speeds)} speeds, dry contact first ...",
     )
-    model, dry_model = lubricated_disk_from(
-        args, disk, eta=args.eta, Ks=args.ks, first_speed=float(speeds[0])
-    )
+    model, dry_model = lubricated_disk_from(args, disk, eta=args.eta, Ks=args.ks)
     report = _progress(args, f"stribeck (FE): {model.dofs} DOFs")
     results = model.run([float(u) for u in speeds], progress=report)
     dry, _, dry_length, dry_time = dry_model.dry_state()

@@ -354,17 +354,16 @@ def _fe_ehl_pressure_data(
     refine=4,
 ):
     """The lubricated FE disk at one pig speed [m/s]: the dry pipe contact on the default
-    mesh, one continuation to ``speed``, then mesh sequencing to the rim refinement
-    ``refine`` (4: rim elements of t/48, where the 5 mm rounded rim's mu is within 5 %
-    of its mesh limit); the deformed section and the film along the wall."""
+    mesh, mesh sequencing to the rim refinement ``refine`` (4: rim elements of t/48, where
+    the 5 mm rounded rim's mu is within 5 % of its mesh limit), one continuation to
+    ``speed``; the deformed section and the film along the wall."""
     from pigfem.core.inputs import material_from
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.fem.lubricated.disk import mesh_ladder
+    from pigfem.fem.lubricated.disk import refined_disk
 
     geometry = get_disk(disk, chamfer=chamfer, edge_radius=edge_radius)
-    meshes = [(geometry.t / 3.0, k) for k in range(min(2, refine), refine + 1)]
-    rung = mesh_ladder(geometry, material_from(material), oversize_pct, float(speed), meshes)[-1]
-    model, r = rung.model, rung.result
+    model, _ = refined_disk(geometry, material_from(material), oversize_pct, refine)
+    r = model.run([float(speed)])[-1]
     x = model.state()
     c = model.contact
     o = c.order

@@ -93,6 +93,7 @@ class DiskFEM:
             raise InputError("disk must be a SealingDisk")
         self.disk, self.material = disk, material
         self.size = float(size) if size is not None else disk.t / 3.0
+        self.refine = int(refine)
         # a rounded edge is meshed curved: its P2 mid-edge nodes on the circle
         order = 2 if disk.edge_radius > 0 else 1
         self.mesh_result = disk_mesh(disk, size=self.size, refine=refine, order=order)

@@ -29,5 +29,6 @@ __all__, __getattr__, __dir__ = lazy_exports(
         "LubricatedDisk": "disk",
         "LadderRung": "disk",
         "mesh_ladder": "disk",
+        "refined_disk": "disk",
     },
 )

@@ -21,10 +21,12 @@ from pigfem.core.errors import GeometryError, InputError
 from pigfem.core.sealing_disk import SealingDisk
 from pigfem.fem.disk.base import DiskFEM
 
-__all__ = ["DiskEHL", "LadderRung", "LubricatedDisk", "mesh_ladder"]
+__all__ = ["DiskEHL", "LadderRung", "LubricatedDisk", "mesh_ladder", "refined_disk"]
 
 #: the continuation starts nearly dry: the film carries a negligible share at this speed
 START_SPEED = 1e-4
+#: rim refinement of the default mesh, where the dry contact of a refined rim is solved
+START_REFINE = 2
 #: front-face band beside the front corner included in the film [fraction of t]: the
 #: lubricant enters there, and the gap beyond has grown to millimetres
 FRONT_BAND = 0.3
@@ -411,3 +413,60 @@ def mesh_ladder(disk, material, oversize_pct, speed, meshes, *, progress=None, *
             progress(rung)
         prev = model
     return rungs
+
+
+def refined_disk(disk, material, oversize_pct, refine, *, size=None, speed=START_SPEED, **options):
+    """The lubricated disk on a refined rim, started by mesh sequencing at ``speed``.
+
+    The dry contact is solved on the coarsest mesh that resolves the rim: the default
+    (``START_REFINE``), or finer where a rounded edge is smaller than its rim elements.
+    From there :func:`mesh_ladder` carries the state at ``speed`` (nearly dry by default,
+    where the meshes' states differ least) to the mesh below ``refine``, and the model on
+    ``refine`` starts from it (:meth:`LubricatedDisk.start_from`); its :meth:`~
+    LubricatedDisk.run` then continues in speed.
+
+    Parameters
+    ----------
+    disk, material, oversize_pct
+        As in :class:`LubricatedDisk`.
+    refine : int
+        Rim refinement of the model [-] (rim elements ``size / 2**refine``).
+    size : float, optional
+        Element size away from the rim [m] (default ``t / 3``).
+    speed : float
+        Pig speed of the sequencing [m/s].
+    **options
+        Further :class:`LubricatedDisk` arguments (``eta``, ``sigma``, ``dp``, ...).
+
+    Returns
+    -------
+    tuple
+        ``(model, start)``: the started model and the start mesh's model, which holds the
+        dry contact (:meth:`LubricatedDisk.dry_state`).
+
+    Examples
+    --------
+    A 1 mm rounded edge: the dry contact on rim elements of 0.625 mm (the default's
+    1.25 mm do not resolve it), then 0.3125 mm:
+
+    >>> from pigfem.core import Hencky, get_disk
+    >>> from pigfem.fem.lubricated.disk import refined_disk
+    >>> disk = get_disk("bh-53", edge_radius=0.001)
+    >>> model, start = refined_disk(disk, Hencky(12.25e6, 0.45), 3.0, 4)
+    >>> start.size / 2**start.refine * 1e3, model.size / 2**model.refine * 1e3
+    (0.625, 0.3125)
+    """
+    import math
+
+    size = float(size) if size is not None else disk.t / 3.0
+    first = START_REFINE
+    if disk.edge_radius > 0:
+        first = max(first, math.ceil(math.log2(size / disk.edge_radius)))
+    if refine <= first:
+        model = LubricatedDisk(disk, material, oversize_pct, size=size, refine=refine, **options)
+        return model, model
+    meshes = [(size, k) for k in range(first, refine)]
+    rungs = mesh_ladder(disk, material, oversize_pct, speed, meshes, **options)
+    model = LubricatedDisk(disk, material, oversize_pct, size=size, refine=refine, **options)
+    model.start_from(rungs[-1].model)
+    return model, rungs[0].model

@@ -53,3 +53,11 @@ def test_mesh_sequencing_reaches_the_state_of_a_dry_start():
         other.start_from(coarse.model)
     with pytest.raises(InputError, match="solved"):
         other.start_from(LubricatedDisk(disk, mat, 4.0, size=0.0075, refine=1))
+
+
+def test_refined_disk_on_the_default_mesh_is_one_model():
+    from pigfem.fem.lubricated.disk import refined_disk
+
+    model, start = refined_disk(get_disk("bh-53"), Hencky(12.25e6, 0.45), 3.0, 2, size=0.0075)
+    # nothing to sequence: the model holds its own dry contact, solved when it runs
+    assert model is start and model.q is None and (model.size, model.refine) == (0.0075, 2)
