@@ -446,15 +446,15 @@ def refined_disk(disk, material, oversize_pct, refine, *, size=None, speed=START
 
     Examples
     --------
-    A 1 mm rounded edge: the dry contact on rim elements of 0.625 mm (the default's
-    1.25 mm do not resolve it), then 0.3125 mm:
+    A 1 mm rounded edge on a coarse mesh (elements of 7.5 mm): the dry contact on rim
+    elements of 0.94 mm (the default's 1.9 mm do not resolve the edge), then 0.47 mm:
 
     >>> from pigfem.core import Hencky, get_disk
     >>> from pigfem.fem.lubricated.disk import refined_disk
     >>> disk = get_disk("bh-53", edge_radius=0.001)
-    >>> model, start = refined_disk(disk, Hencky(12.25e6, 0.45), 3.0, 4)
-    >>> start.size / 2**start.refine * 1e3, model.size / 2**model.refine * 1e3
-    (0.625, 0.3125)
+    >>> model, start = refined_disk(disk, Hencky(12.25e6, 0.45), 3.0, 4, size=0.0075)
+    >>> start.refine, model.refine, round(model.size / 2**model.refine * 1e3, 3)  # [mm]
+    (3, 4, 0.469)
     """
     import math
 
