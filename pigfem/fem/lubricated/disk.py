@@ -422,8 +422,8 @@ def refined_disk(disk, material, oversize_pct, refine, *, size=None, speed=START
     (``START_REFINE``), or finer where a rounded edge is smaller than its rim elements.
     From there :func:`mesh_ladder` carries the state at ``speed`` (nearly dry by default,
     where the meshes' states differ least) to the mesh below ``refine``, and the model on
-    ``refine`` starts from it (:meth:`LubricatedDisk.start_from`); its :meth:`~
-    LubricatedDisk.run` then continues in speed.
+    ``refine`` starts from it (:meth:`LubricatedDisk.start_from`); its
+    :meth:`LubricatedDisk.run` then continues in speed.
 
     Parameters
     ----------
