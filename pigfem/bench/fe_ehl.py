@@ -95,29 +95,29 @@ def _default_mesh(oversize_pct, speed, points):
 def _rounded(oversize_pct, speed, points, refine):
     from pigfem.core.materials import Hencky
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.fem.lubricated.disk import LubricatedDisk, mesh_ladder
+    from pigfem.fem.lubricated.disk import LubricatedDisk, refined_disk
 
     disk, material = get_disk("bh-53", edge_radius=EDGE_RADIUS), Hencky(12.25e6, 0.45)
-    meshes = [(disk.t / 3.0, k) for k in range(2, refine + 1)]
     t0 = time.perf_counter()
-    rung = mesh_ladder(disk, material, oversize_pct, speed, meshes)[-1]
+    model, _ = refined_disk(disk, material, oversize_pct, refine, speed=speed)
+    (sequenced,) = model.run([speed])
     t_seq = time.perf_counter() - t0
     direct = LubricatedDisk(disk, material, oversize_pct, refine=refine)
     t0 = time.perf_counter()
     (point,) = direct.run([speed])
     t_direct = time.perf_counter() - t0
-    # the curve from the sequenced state at the first speed: 1e-4 m/s
+    # the curve from the sequenced state at the nearly dry start speed
     t0 = time.perf_counter()
-    start = mesh_ladder(disk, material, oversize_pct, 1e-4, meshes)[-1].model
+    start, _ = refined_disk(disk, material, oversize_pct, refine)
     curve = start.run(list(np.logspace(-4, 2, points)))
     t_curve = time.perf_counter() - t0
     return {
-        "rounded_dofs": rung.result.dofs,
-        "rounded_film_nodes": int(rung.model.contact.dofs.shape[1]),
+        "rounded_dofs": model.dofs,
+        "rounded_film_nodes": int(model.contact.dofs.shape[1]),
         "rounded_sequenced_point_s": t_seq,
         "rounded_direct_point_s": t_direct,
         "ratio_sequenced_to_direct": t_seq / t_direct,
-        "rounded_mu_sequenced": rung.result.mu,
+        "rounded_mu_sequenced": sequenced.mu,
         "rounded_mu_direct": point.mu,
         "rounded_curve_s": t_curve,
         "rounded_curve_iterations": int(sum(r.iterations for r in curve)),

@@ -116,10 +116,10 @@ def transfer(source, x, target) -> np.ndarray:
 
     Notes
     -----
-    A curved (``MeshTri2``) source is interpolated on the straight mesh of its vertices,
-    whose P2 DOFs are numbered alike: the two maps differ only in the elements at the
-    curved boundary, by its sagitta. Target points outside the source mesh (the sagitta
-    of its curved boundary) take the value at the nearest point of their element.
+    A curved (``MeshTri2``) source is interpolated on the straight mesh of its vertices
+    (:func:`pigfem.mesh.data.straight_mesh`), whose P2 DOFs are numbered alike. Target
+    points outside the source mesh (the sagitta of its curved boundary) take the value at
+    the nearest point of their element.
 
     Examples
     --------
@@ -138,26 +138,27 @@ def transfer(source, x, target) -> np.ndarray:
     >>> bool(np.allclose(y, 1e-3 * fine.ubasis.doflocs.sum(axis=0), rtol=0, atol=1e-13))
     True
     """
-    from skfem import Basis, MeshTri, MeshTri2
+    from skfem import Basis
 
     from pigfem.core.errors import InputError
+    from pigfem.mesh.data import straight_mesh
 
     if (source.kinematics, source.formulation) != (target.kinematics, target.formulation):
         raise InputError("transfer needs the same kinematics and formulation on both meshes")
     x = np.asarray(x, dtype=float)
     if x.shape != (source.ndofs,):
         raise InputError(f"x must have the {source.ndofs} DOFs of the source problem")
-    mesh = source.mesh
-    straight = MeshTri(mesh.p, mesh.t) if isinstance(mesh, MeshTri2) else mesh
+    straight = straight_mesh(source.mesh)
     out = np.zeros(target.ndofs)
     fields = [(source.ubasis, target.ubasis, 0, 0)]
     if source.pbasis is not None:
         fields.append((source.pbasis, target.pbasis, source.forms.nu, target.forms.nu))
     for sb, tb, s0, t0 in fields:
-        elem = sb.elem.elem if hasattr(sb.elem, "elem") else sb.elem
-        basis = Basis(straight, elem)
-        split_s = sb.split_indices() if hasattr(sb.elem, "elem") else [np.arange(sb.N)]
-        split_t = tb.split_indices() if hasattr(tb.elem, "elem") else [np.arange(tb.N)]
+        # a vector basis holds its scalar element and splits into components
+        vector = hasattr(sb.elem, "elem")
+        basis = Basis(straight, sb.elem.elem if vector else sb.elem)
+        split_s = sb.split_indices() if vector else [np.arange(sb.N)]
+        split_t = tb.split_indices() if vector else [np.arange(tb.N)]
         for ds, dt in zip(split_s, split_t, strict=True):
             _, pts = _locate(straight, tb.doflocs[:, dt])
             out[t0 + dt] = basis.probes(pts) @ x[s0 + ds]

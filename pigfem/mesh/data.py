@@ -8,6 +8,7 @@ cache hit never imports gmsh.
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import tempfile
@@ -19,7 +20,16 @@ import numpy as np
 
 from pigfem.core.errors import GeometryError, InputError
 
-__all__ = ["MeshInfo", "MeshResult", "assemble", "cache_dir", "load", "min_angles_deg", "store"]
+__all__ = [
+    "MeshInfo",
+    "MeshResult",
+    "assemble",
+    "cache_dir",
+    "load",
+    "min_angles_deg",
+    "store",
+    "straight_mesh",
+]
 
 #: environment variable overriding the cache directory
 ENV = "PIGFEM_MESH_CACHE"
@@ -348,17 +358,36 @@ def _curved(mesh, spec):
     return curved
 
 
-_INVERSE = []
-
-
+@functools.cache
 def _inverse_class():
     """skfem's isoparametric mapping with the inverse map stopped at :data:`INVERSE_TOL`."""
-    if not _INVERSE:
-        from skfem.mapping import MappingIsoparametric
+    from skfem.mapping import MappingIsoparametric
 
-        class ToleranceMapping(MappingIsoparametric):
-            def invF(self, x, tind=None, newton_max_iters=50, newton_tol=INVERSE_TOL):
-                return super().invF(x, tind, newton_max_iters, newton_tol)
+    class ToleranceMapping(MappingIsoparametric):
+        def invF(self, x, tind=None, newton_max_iters=50, newton_tol=INVERSE_TOL):
+            return super().invF(x, tind, newton_max_iters, newton_tol)
 
-        _INVERSE.append(ToleranceMapping)
-    return _INVERSE[0]
+    return ToleranceMapping
+
+
+def straight_mesh(mesh):
+    """The straight ``MeshTri`` of a curved ``MeshTri2``'s vertices (any other mesh as is).
+
+    Its P2 DOFs are numbered as the curved mesh's (vertices, then facets); the two maps
+    differ only in the elements at a curved boundary, by its sagitta. skfem's point
+    location (``probes``) works on the straight mesh only.
+
+    Examples
+    --------
+    >>> from skfem import MeshTri, MeshTri2
+    >>> from pigfem.mesh.data import straight_mesh
+    >>> curved = MeshTri2.init_circle()
+    >>> straight = straight_mesh(curved)
+    >>> type(straight).__name__, bool(straight.p.shape[1] == curved.nvertices)
+    ('MeshTri1', True)
+    """
+    from skfem import MeshTri, MeshTri2
+
+    if not isinstance(mesh, MeshTri2):
+        return mesh
+    return MeshTri(mesh.p[:, : mesh.nvertices], mesh.t)

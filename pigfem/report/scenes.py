@@ -368,9 +368,11 @@ def _fe_ehl_pressure_data(
     c = model.contact
     o = c.order
     film = c.X[:, o] + x[c.dofs][:, o]
-    mesh = model.problem.mesh
-    # the vertices (a curved MeshTri2 lists its mid-edge nodes after them in p)
-    verts = mesh.p[:, : mesh.nvertices]
+    from pigfem.mesh.data import straight_mesh
+
+    # the vertices and triangles (a curved MeshTri2 lists its mid-edge nodes in p too)
+    mesh = straight_mesh(model.problem.mesh)
+    verts = mesh.p
     # the film pressure at the mesh vertices on the film path (P2 edge nodes left out)
     pv = np.zeros(verts.shape[1])
     ref = c.X[:, o]

@@ -21,7 +21,12 @@ from pigfem.core.axisym import R, Z
 from pigfem.core.errors import ConvergenceError, InputError
 from pigfem.core.sealing_disk import SealingDisk
 
-__all__ = ["DiskFEM", "DiskPoint", "DiskSweep"]
+__all__ = ["DiskFEM", "DiskPoint", "DiskSweep", "element_size"]
+
+
+def element_size(disk: SealingDisk, size: float | None = None) -> float:
+    """Element size away from the rim and the spacer edge [m]: ``size``, or ``t / 3``."""
+    return float(size) if size is not None else disk.t / 3.0
 
 
 @dataclass(frozen=True)
@@ -92,7 +97,7 @@ class DiskFEM:
         if not isinstance(disk, SealingDisk):
             raise InputError("disk must be a SealingDisk")
         self.disk, self.material = disk, material
-        self.size = float(size) if size is not None else disk.t / 3.0
+        self.size = element_size(disk, size)
         self.refine = int(refine)
         # a rounded edge is meshed curved: its P2 mid-edge nodes on the circle
         order = 2 if disk.edge_radius > 0 else 1
@@ -195,17 +200,19 @@ class DiskFEM:
     def _probes(self, pts):
         """Interpolation matrix of the scalar P2 field at points (2, n) [m].
 
-        skfem finds no elements on a curved ``MeshTri2``; its P2 DOFs are numbered as on
-        the straight mesh of its vertices, and the points probed (the straight rim face, the
-        mid-surface) lie where the two mappings agree, so the straight mesh finds them.
+        skfem finds no elements on a curved ``MeshTri2``; the points probed (the straight
+        rim face, the mid-surface) lie where its map and that of its straight mesh agree
+        (:func:`pigfem.mesh.data.straight_mesh`), so the straight mesh finds them.
         """
-        from skfem import Basis, MeshTri, MeshTri2
+        from skfem import Basis
+
+        from pigfem.mesh.data import straight_mesh
 
         mesh = self.problem.mesh
-        if not isinstance(mesh, MeshTri2):
+        straight = straight_mesh(mesh)
+        if straight is mesh:
             return self._scalar.probes(pts)
-        straight = Basis(MeshTri(mesh.p, mesh.t), _scalar_element())
-        return straight.probes(pts)
+        return Basis(straight, _scalar_element()).probes(pts)
 
     def vertex_displacement(self, x) -> np.ndarray:
         """Displacement (2, n_vertices) [m] at the mesh vertices."""

@@ -13,13 +13,13 @@ front, the pressure drop ``dp`` acts at the back end of the film.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from pigfem.core.errors import GeometryError, InputError
 from pigfem.core.sealing_disk import SealingDisk
-from pigfem.fem.disk.base import DiskFEM
+from pigfem.fem.disk.base import DiskFEM, element_size
 
 __all__ = ["DiskEHL", "LadderRung", "LubricatedDisk", "mesh_ladder", "refined_disk"]
 
@@ -235,11 +235,10 @@ class LubricatedDisk(DiskFEM):
 
         if not isinstance(coarse, LubricatedDisk) or coarse.q is None:
             raise InputError("start_from needs a solved LubricatedDisk (call run() on it)")
-        mine = (self.disk, self.material, self.oversize_pct, self.mu_dry)
-        if (coarse.disk, coarse.material, coarse.oversize_pct, coarse.mu_dry) != mine or any(
-            getattr(coarse.lubricant, k) != getattr(self.lubricant, k)
-            for k in ("eta", "sigma", "Ks", "p_start", "p_end", "p_cav")
-        ):
+        mine = (self.disk, self.material, self.oversize_pct, self.lubricant)
+        # the lubricant may differ in its speed only: the start takes the coarse one's
+        theirs = (coarse.disk, coarse.material, coarse.oversize_pct)
+        if (*theirs, replace(coarse.lubricant, speed=self.lubricant.speed)) != mine:
             raise InputError("start_from needs the same disk, material, oversize and lubricant")
         t0 = time.perf_counter()
         x = transfer(coarse.problem, coarse.state(), self.problem)
@@ -338,14 +337,20 @@ class LubricatedDisk(DiskFEM):
 
 @dataclass(frozen=True)
 class LadderRung:
-    """One mesh of :func:`mesh_ladder`: ``size``, ``refine``, rim element ``h_rim`` [m],
-    the converged ``result`` and the ``model`` (its state for the next rung, profiles)."""
+    """One mesh of :func:`mesh_ladder`: ``size`` [m], ``refine``, the converged ``result``,
+    the ``model`` (its state for the next rung, profiles) and ``runtime_s``, the wall time
+    of the rung [s] (meshing, the dry contact of the first rung, its start and solve)."""
 
     size: float
     refine: int
-    h_rim: float
     result: DiskEHL
+    runtime_s: float
     model: LubricatedDisk = field(repr=False)
+
+    @property
+    def h_rim(self) -> float:
+        """Rim element size ``size / 2**refine`` [m]."""
+        return self.size / 2**self.refine
 
 
 def mesh_ladder(disk, material, oversize_pct, speed, meshes, *, progress=None, **options):
@@ -394,6 +399,7 @@ def mesh_ladder(disk, material, oversize_pct, speed, meshes, *, progress=None, *
 
     rungs, prev = [], None
     for size, refine in meshes:
+        t0 = time.perf_counter()
         model = LubricatedDisk(disk, material, oversize_pct, size=size, refine=refine, **options)
         try:
             if prev is not None:
@@ -407,7 +413,7 @@ def mesh_ladder(disk, material, oversize_pct, speed, meshes, *, progress=None, *
             )
             err.rungs = tuple(rungs)
             raise err from exc
-        rung = LadderRung(float(size), int(refine), float(size) / 2**refine, result, model)
+        rung = LadderRung(float(size), int(refine), result, time.perf_counter() - t0, model)
         rungs.append(rung)
         if progress is not None:
             progress(rung)
@@ -458,7 +464,7 @@ def refined_disk(disk, material, oversize_pct, refine, *, size=None, speed=START
     """
     import math
 
-    size = float(size) if size is not None else disk.t / 3.0
+    size = element_size(disk, size)
     first = START_REFINE
     if disk.edge_radius > 0:
         first = max(first, math.ceil(math.log2(size / disk.edge_radius)))
