@@ -35,8 +35,6 @@ mesh-dependent upper bound, not a value. The quick level runs a cheap coarse sub
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
 from pigfem.verify import Case, compare
@@ -62,19 +60,13 @@ def compute(level):
     from pigfem.core.materials import Hencky
     from pigfem.core.sealing_disk import get_disk
     from pigfem.fem.lubricated.disk import mesh_ladder
-    from pigfem.verify import order_result
+    from pigfem.verify import order_result, richardson
 
     disk = get_disk("bh-53", chamfer=CHAMFER)
     full = level == "full"
-    clock = [time.perf_counter()]
-    rows, results = [], []
-
-    def lap(rung):
-        now = time.perf_counter()
-        rows.append((rung.h_rim, rung.result, rung.result.dofs, now - clock[0], rung.model))
-        clock[0] = now
-
-    mesh_ladder(disk, Hencky(E, NU), OVERSIZE, SPEED, LADDERS[level], progress=lap)
+    rungs = mesh_ladder(disk, Hencky(E, NU), OVERSIZE, SPEED, LADDERS[level])
+    rows = [(g.h_rim, g.result, g.result.dofs, g.runtime_s, g.model) for g in rungs]
+    results = []
     for h_rim, r, dofs, dt, model in rows:
         results.append(
             compare(
@@ -143,7 +135,7 @@ def compute(level):
         if not p > 0.0:
             continue
         # Richardson: the remaining error of the finest rung at the observed order
-        f_inf = f[-1] + (f[-1] - f[-2]) / (2.0**p - 1.0)
+        f_inf = richardson(f[-1], f[-2], p)
         ladder[f"{key}_extrapolated"] = float(f_inf)
         for i in (0, len(rows) - 1):
             results.append(

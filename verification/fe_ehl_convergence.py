@@ -34,8 +34,6 @@ smooth inlet and contact, not at a corner.
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
 from pigfem.verify import Case, compare
@@ -43,8 +41,9 @@ from pigfem.verify import Case, compare
 NAME = "fe_ehl_convergence"
 SOURCE = "rim refinement ladder of the lubricated FE disk (Richardson extrapolation)"
 E, NU, OVERSIZE, EDGE_RADIUS, SPEED = 12.25e6, 0.45, 3.0, 0.005, 10.0
-#: element size away from the rim [m]; the first refine level starts from the dry contact
-SIZE, START = 0.005, 2
+#: element size away from the rim [m] (the default t/3); the first rung, on the default
+#: rim refinement, starts from the dry contact
+SIZE = 0.005
 #: refine levels of the rungs (rim elements SIZE / 2^refine)
 LADDERS = {"quick": (3, 4, 5, 6), "full": (4, 5, 6, 7)}
 #: second order expected (module docstring); a quarter of it is pre-asymptotic slack, as
@@ -59,22 +58,14 @@ QUANTITIES = (("fwall", "Fwall [N/m]"), ("mu", "mu [-]"), ("h_min", "h_min [m]")
 def compute(level):
     from pigfem.core.materials import Hencky
     from pigfem.core.sealing_disk import get_disk
-    from pigfem.fem.lubricated.disk import mesh_ladder
-    from pigfem.verify import order_result
+    from pigfem.fem.lubricated.disk import START_REFINE, mesh_ladder
+    from pigfem.verify import order_result, richardson
 
     disk = get_disk("bh-53", edge_radius=EDGE_RADIUS)
     material = Hencky(E, NU)
     levels = LADDERS[level]
-    meshes = [(SIZE, r) for r in range(START, levels[-1] + 1)]
-    clock = [time.perf_counter()]
-    wall = {}
-
-    def lap(rung):
-        now = time.perf_counter()
-        wall[rung.refine] = now - clock[0]
-        clock[0] = now
-
-    chain = mesh_ladder(disk, material, OVERSIZE, SPEED, meshes, progress=lap)
+    meshes = [(SIZE, r) for r in range(START_REFINE, levels[-1] + 1)]
+    chain = mesh_ladder(disk, material, OVERSIZE, SPEED, meshes)
     # SIZE is the default t/3, so the start rung is the lubricated disk's default mesh
     default = chain[0]
     rungs = [r for r in chain if r.refine in levels]
@@ -91,7 +82,7 @@ def compute(level):
                 kind="abs",
                 resolution=rung.h_rim,
                 dofs=r.dofs,
-                runtime_s=wall[rung.refine],
+                runtime_s=rung.runtime_s,
                 note=f"{r.iterations} Newton iterations from the rung before; film share "
                 f"{r.fluid_share:.3f}; {rung.model.contact.dofs.shape[1]} film nodes",
             )
@@ -99,11 +90,11 @@ def compute(level):
         if not (np.isfinite(r.mu) and r.fwall > 0 and r.h_min > 0):
             results.append(compare(NAME, f"sane output at rim h {rung.h_rim:g} m", 0.0, 1.0, 0.0))
     h = [rung.h_rim for rung in rungs]
-    total = float(sum(wall[rung.refine] for rung in chain))
+    total = float(sum(rung.runtime_s for rung in chain))
     ladder = {
         "h_rim": h,
         "dofs": [rung.result.dofs for rung in rungs],
-        "runtime_s": [wall[rung.refine] for rung in rungs],
+        "runtime_s": [rung.runtime_s for rung in rungs],
         "fluid_share": [rung.result.fluid_share for rung in rungs],
         "profiles": [{"z": rung.result.z.tolist(), "h": rung.result.h.tolist()} for rung in rungs],
     }
@@ -125,7 +116,7 @@ def compute(level):
         )
         results.append(res)
         p = max(res.value, 0.5)  # a failed order still gives an error estimate
-        f_inf = f[-1] + (f[-1] - f[-2]) / (2.0**p - 1.0)
+        f_inf = richardson(f[-1], f[-2], p)
         ladder[f"{key}_extrapolated"] = float(f_inf)
         results.append(
             compare(
@@ -136,7 +127,7 @@ def compute(level):
                 ERROR_CAP,
                 resolution=h[-1],
                 dofs=rungs[-1].result.dofs,
-                runtime_s=wall[rungs[-1].refine],
+                runtime_s=rungs[-1].runtime_s,
                 source=f"Richardson extrapolation at the observed order {res.value:.2f}",
                 note="the finest rung's error estimate",
             )
@@ -150,7 +141,7 @@ def compute(level):
                 ERROR_CAP,
                 resolution=default.h_rim,
                 dofs=default.result.dofs,
-                runtime_s=wall[default.refine],
+                runtime_s=default.runtime_s,
                 source="Richardson extrapolation of the ladder",
                 note="what the default mesh gives for a rounded rim (reported: it does not "
                 "resolve the film's inlet)",

@@ -16,7 +16,7 @@ from pigfem.verify.case import (
     timed,
 )
 from pigfem.verify.discovery import CASES_PACKAGE, discover, get_case, source_digest
-from pigfem.verify.orders import observed_order, order_result
+from pigfem.verify.orders import observed_order, order_result, richardson
 
 __all__ = [
     "CASES_PACKAGE",
@@ -31,6 +31,7 @@ __all__ = [
     "observed_order",
     "order_result",
     "probe",
+    "richardson",
     "source_digest",
     "stability_summary",
     "timed",

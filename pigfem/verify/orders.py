@@ -12,7 +12,7 @@ import numpy as np
 from pigfem.core.errors import InputError
 from pigfem.verify.case import Result, compare
 
-__all__ = ["observed_order", "order_result"]
+__all__ = ["observed_order", "order_result", "richardson"]
 
 
 def observed_order(resolution: Sequence[float], error: Sequence[float]) -> float:
@@ -96,3 +96,32 @@ def order_result(
     if p > expected and math.isfinite(p):
         res = Result(**{**asdict(res), "passed": True})
     return res
+
+
+def richardson(fine: float, coarse: float, order: float, ratio: float = 2.0) -> float:
+    """The Richardson extrapolation of two rungs to zero mesh size.
+
+    Parameters
+    ----------
+    fine, coarse : float
+        The quantity on the finer and on the coarser rung.
+    order : float
+        Convergence order ``p`` [-] (> 0), observed or expected.
+    ratio : float
+        Refinement ratio ``h_coarse / h_fine`` [-].
+
+    Notes
+    -----
+    With :math:`f_h = f_\\infty + C h^p` (Roache 1998, Sec. 5.4):
+
+    .. math:: f_\\infty = f_{fine} + \frac{f_{fine} - f_{coarse}}{r^p - 1}
+
+    Examples
+    --------
+    >>> from pigfem.verify import richardson
+    >>> round(richardson(1.01, 1.04, 2.0), 12)  # 1 + 0.04 h^2 at h = 1 and 1/2
+    1.0
+    """
+    if not (math.isfinite(order) and order > 0 and ratio > 1):
+        raise InputError(f"richardson needs order > 0 and ratio > 1, got {order}, {ratio}")
+    return float(fine + (fine - coarse) / (ratio**order - 1.0))
