@@ -114,7 +114,7 @@ def richardson(fine: float, coarse: float, order: float, ratio: float = 2.0) -> 
     -----
     With :math:`f_h = f_\\infty + C h^p` (Roache 1998, Sec. 5.4):
 
-    .. math:: f_\\infty = f_{fine} + \frac{f_{fine} - f_{coarse}}{r^p - 1}
+    .. math:: f_\\infty = f_{fine} + \\frac{f_{fine} - f_{coarse}}{r^p - 1}
 
     Examples
     --------
